@@ -1,0 +1,29 @@
+# MARIN 3-D dam break with a box (Kleefsman et al. 2005, SPHERIC Test 2), uniform MPS at 0.02 m.
+# Geometry and probes: ../shared/reference/FACTS.md. Frame: x = 0 at the end wall away from the
+# reservoir, y across the tank, z up from the floor.
+name: kleefsman-uni-fine
+physics: {density: 1000.0, viscosity: 1.01e-6, gravity: [0.0, 0.0, -9.8]}
+geometry:
+  tank: {min: [0.0, 0.0, 0.0], max: [3.22, 1.0, 1.0], open_top: true}
+  obstacles:
+    - {min: [0.6635, 0.295, 0.0], max: [0.8245, 0.698, 0.161]}
+fluid:
+  - {min: [1.992, 0.0, 0.0], max: [3.22, 1.0, 0.55]}
+resolution: {spacing: 0.02}
+time: {end: 4.0, courant: 0.2, max_dt: 1.0e-3}
+probes:
+  pressure:
+    P1: [0.8245, 0.471, 0.021]
+    P2: [0.8245, 0.471, 0.061]
+    P3: [0.8245, 0.471, 0.101]
+    P4: [0.8245, 0.471, 0.141]
+    P5: [0.8035, 0.471, 0.161]
+    P6: [0.7635, 0.471, 0.161]
+    P7: [0.7235, 0.471, 0.161]
+    P8: [0.6835, 0.471, 0.161]
+  height:
+    H1: [0.496, 0.5]
+    H2: [0.992, 0.5]
+    H3: [1.488, 0.5]
+    H4: [2.638, 0.5]
+output: {vtk_interval: 0.02}
