@@ -1,0 +1,96 @@
+// overmps-compare: compare MPS runs with the OpenFOAM VOF reference and the SPHERIC Test 2
+// measurements; writes metrics.json, report.md and plots, and checks optional criteria.
+// Exit codes: 0 all fine (and every criterion passes), 1 a criterion failed (or names a
+// metric that does not exist), 2 bad inputs, bad criteria file or bad command line.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "comparison.hpp"
+#include "criteria.hpp"
+#include "input_error.hpp"
+#include "report_writer.hpp"
+#include "text_table.hpp"
+
+using namespace overmps::compare;
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  CLI::App app{"overmps-compare: MPS runs vs OpenFOAM VOF vs SPHERIC Test 2 experiment"};
+  std::vector<std::string> mps;
+  std::string vof, exp, out, criteria_file, surface_times;
+  CompareOptions opt;
+  bool no_plots = false;
+  app.add_option("--mps", mps, "MPS run directory (written by `overmps run`), optionally DIR:LABEL; repeatable");
+  app.add_option("--vof", vof, "OpenFOAM interFoam case directory");
+  app.add_option("--exp", exp, "SPHERIC Test 2 data file (test_case_2_exp_data.dat)");
+  app.add_option("--out", out, "report directory")->required();
+  app.add_option("--criteria", criteria_file, "YAML thresholds on metrics (see compare/README.md)");
+  app.add_option("--surface-times", surface_times, "comma-separated times of the free-surface comparison")
+      ->default_str("0.56");
+  app.add_option("--depth-cell", opt.depth_cell, "cell size of the depth maps [m]")->default_val(0.04);
+  app.add_flag("--no-plots", no_plots, "skip gnuplot (data files are still written)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    for (const auto& m : mps) opt.mps.push_back(parse_mps_spec(m));
+    if (!vof.empty()) opt.vof = vof;
+    if (!exp.empty()) opt.exp = exp;
+    opt.out = out;
+    opt.plots = !no_plots;
+    if (!surface_times.empty()) {
+      opt.surface_times.clear();
+      for (const auto& s : split(surface_times, ','))
+        if (!s.empty()) opt.surface_times.push_back(parse_number(s, "--surface-times", 0));
+    }
+    if (opt.mps.empty() && !opt.vof) {
+      std::cerr << "overmps-compare: give at least one --mps run or a --vof case\n";
+      return 2;
+    }
+    std::vector<Criterion> criteria;
+    if (!criteria_file.empty()) criteria = read_criteria(criteria_file);  // fail early
+
+    Comparison cmp(opt);
+    cmp.load();
+    cmp.compute();
+    fs::create_directories(opt.out);
+    if (opt.plots) cmp.plot();
+    std::vector<CriterionResult> results;
+    if (!criteria_file.empty()) results = evaluate_criteria(criteria, cmp.metrics());
+    nlohmann::json metrics = cmp.metrics();
+    if (!criteria_file.empty()) {
+      nlohmann::json cj = nlohmann::json::array();
+      for (const auto& r : results)
+        cj.push_back({{"name", r.name}, {"pass", r.pass}, {"value", r.value ? nlohmann::json(*r.value) : nullptr},
+                      {"message", r.message}});
+      metrics["criteria"] = {{"file", criteria_file}, {"results", cj}};
+    }
+    std::ofstream(opt.out / "metrics.json") << metrics.dump(2) << "\n";
+    write_report(opt.out / "report.md", metrics, cmp.plots(), results, !criteria_file.empty());
+    std::cout << "overmps-compare: wrote " << (opt.out / "metrics.json").string() << " and "
+              << (opt.out / "report.md").string() << "\n";
+    int failed = 0;
+    for (const auto& r : results) {
+      if (r.pass) continue;
+      ++failed;
+      std::cout << "FAIL " << r.name << ": " << r.message << "\n";
+    }
+    if (!results.empty())
+      std::cout << "criteria: " << results.size() - failed << " passed, " << failed << " failed\n";
+    return failed ? 1 : 0;
+  } catch (const InputError& e) {
+    std::cerr << "overmps-compare: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "overmps-compare: error: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,365 @@
+#include "comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include <spdlog/spdlog.h>
+
+#include "depth_map.hpp"
+#include "experiment_reader.hpp"
+#include "gnuplot_plotter.hpp"
+#include "input_error.hpp"
+#include "probes_csv_reader.hpp"
+#include "surface_distance.hpp"
+
+namespace overmps::compare {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json opt_num(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(nullptr); }
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+bool probe_name(const std::string& n, char c) {
+  return n.size() >= 2 && n[0] == c &&
+         std::all_of(n.begin() + 1, n.end(), [](char d) { return std::isdigit(static_cast<unsigned char>(d)); });
+}
+
+json pressure_json(const TimeSeries& s, const MetricParams& mp) {
+  auto st = pressure_stats(s, mp);
+  return {{"peak", num(st.peak)}, {"peak_time", num(st.peak_time)}, {"onset_time", opt_num(st.onset_time)},
+          {"t_begin", num(s.t_begin())}, {"t_end", num(s.t_end())}};
+}
+json pressure_cmp_json(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
+  auto c = compare_pressure(s, r, mp);
+  return {{"peak_rel_error", num(c.peak_rel_error)}, {"peak_ratio", num(c.peak_ratio)},
+          {"peak_time_error", num(c.peak_time_error)}, {"onset_time_error", opt_num(c.onset_time_error)},
+          {"window_rms_error", opt_num(c.window_rms_error)}, {"window_mae", opt_num(c.window_mae)},
+          {"window_begin", opt_num(c.window_begin)}, {"window_end", opt_num(c.window_end)},
+          {"window_samples", c.window_samples}};
+}
+json height_json(const TimeSeries& s, const MetricParams& mp) {
+  auto st = height_stats(s, mp);
+  return {{"initial", num(st.initial)}, {"max", num(st.max)}, {"max_time", num(st.max_time)},
+          {"arrival_time", opt_num(st.arrival_time)}, {"t_begin", num(s.t_begin())}, {"t_end", num(s.t_end())}};
+}
+json height_cmp_json(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
+  auto c = compare_height(s, r, mp);
+  return {{"nmae", opt_num(c.nmae)}, {"arrival_time_error", opt_num(c.arrival_time_error)},
+          {"max_rel_error", num(c.max_rel_error)}, {"max_time_error", num(c.max_time_error)},
+          {"t_begin", num(c.t_begin)}, {"t_end", num(c.t_end)}, {"samples", c.samples}};
+}
+json dist_json(const DistanceStats& d) {
+  if (d.count == 0) return {{"count", 0}, {"mean", nullptr}, {"p95", nullptr}, {"max", nullptr}};
+  return {{"count", d.count}, {"mean", d.mean}, {"p95", d.p95}, {"max", d.max}};
+}
+json volume_json(const json& j) {
+  if (!j.is_object() || !j.contains("initial") || !j.contains("final") || !j["initial"].is_number() ||
+      !j["final"].is_number())
+    return nullptr;
+  double a = j["initial"].get<double>(), b = j["final"].get<double>();
+  return {{"initial", a}, {"final", b}, {"rel_change", a != 0 ? json((b - a) / a) : json(nullptr)}};
+}
+
+/// Probe signals of one source compared to the references that have the same probe.
+json probe_block(const std::map<std::string, TimeSeries>& sig,
+                 const std::map<std::string, TimeSeries>* exp,
+                 const std::map<std::string, TimeSeries>* vof, const MetricParams& mp) {
+  json out = json::object();
+  for (const auto& [name, s] : sig) {
+    if (s.empty()) continue;
+    bool p = is_pressure_probe(name), h = is_height_probe(name);
+    if (!p && !h) continue;
+    json j = p ? pressure_json(s, mp) : height_json(s, mp);
+    auto ref = [&](const std::map<std::string, TimeSeries>* m, const char* key) {
+      if (!m) return;
+      auto it = m->find(name);
+      if (it == m->end() || it->second.empty()) return;
+      j[key] = p ? pressure_cmp_json(s, it->second, mp) : height_cmp_json(s, it->second, mp);
+    };
+    ref(exp, "vs_exp");
+    ref(vof, "vs_vof");
+    out[name] = j;
+  }
+  return out;
+}
+
+DepthGrid grid_for(const RunInfo& info, double cell) {
+  DepthGrid g;
+  g.cell = cell;
+  const auto& j = info.raw;
+  if (j.contains("scene") && j["scene"].is_object() && j["scene"].contains("geometry") &&
+      j["scene"]["geometry"].is_object() && j["scene"]["geometry"].contains("tank"))
+    if (auto b = box_from_json(j["scene"]["geometry"]["tank"])) {
+      g.x0 = b->min[0]; g.y0 = b->min[1]; g.x1 = b->max[0]; g.y1 = b->max[1];
+    }
+  return g;
+}
+
+}  // namespace
+
+bool is_pressure_probe(const std::string& n) { return probe_name(n, 'P'); }
+bool is_height_probe(const std::string& n) { return probe_name(n, 'H'); }
+
+std::string time_key(double t) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%g", t);
+  return b;
+}
+
+MpsRunSpec parse_mps_spec(const std::string& arg) {
+  auto pos = arg.rfind(':');
+  if (pos != std::string::npos && pos > 0 && arg.find('/', pos) == std::string::npos)
+    return {arg.substr(0, pos), arg.substr(pos + 1)};
+  return {arg, ""};
+}
+
+Comparison::Comparison(CompareOptions opt) : opt_(std::move(opt)) {}
+
+void Comparison::load() {
+  std::set<std::string> labels;
+  for (const auto& spec : opt_.mps) {
+    if (!fs::is_directory(spec.dir)) throw InputError(spec.dir, "MPS run directory not found");
+    MpsRun r;
+    r.dir = spec.dir;
+    r.info = read_run_info(spec.dir / "run.json");
+    r.probes = read_probes_csv(spec.dir / "probes.csv");
+    if (fs::is_regular_file(spec.dir / "particles.pvd"))
+      r.frames = read_pvd(spec.dir / "particles.pvd");
+    else
+      r.missing.push_back("particles.pvd");
+    r.label = spec.label;
+    if (r.label.empty()) r.label = r.info.scene_name;
+    if (r.label.empty()) r.label = fs::absolute(spec.dir).lexically_normal().filename().string();
+    if (r.label.empty()) r.label = "run";
+    std::string base = r.label;
+    for (int k = 2; labels.count(r.label); ++k) r.label = base + "-" + std::to_string(k);
+    labels.insert(r.label);
+    runs_.push_back(std::move(r));
+  }
+  if (opt_.vof) vof_ = read_vof_case(*opt_.vof);
+  if (opt_.exp) {
+    if (fs::is_regular_file(*opt_.exp))
+      exp_ = read_experiment(*opt_.exp);
+    else
+      spdlog::warn("experiment file {} not found: comparing against VOF only", opt_.exp->string());
+  }
+}
+
+const json& Comparison::compute() {
+  const auto& mp = opt_.params;
+  json m;
+  m["tool"] = "overmps-compare";
+  m["params"] = {{"clock_dt", mp.clock_dt}, {"onset_level", mp.onset_level},
+                 {"window_before", mp.window_before}, {"window_after", mp.window_after},
+                 {"arrival_rise", mp.arrival_rise}, {"depth_cell", opt_.depth_cell},
+                 {"surface_times", opt_.surface_times}};
+  json in;
+  if (!opt_.exp) in["experiment"] = {{"available", false}, {"note", "--exp not given"}};
+  else if (!exp_) in["experiment"] = {{"available", false}, {"file", opt_.exp->string()}, {"note", "file not found"}};
+  else in["experiment"] = {{"available", true}, {"file", opt_.exp->string()},
+                           {"note", "columns labelled H1 and H3 swapped on reading (true H1 at x=0.496)"}};
+  if (!opt_.vof) in["vof"] = {{"available", false}, {"note", "--vof not given"}};
+  else in["vof"] = {{"available", true}, {"dir", vof_->dir.string()}, {"missing", vof_->missing}};
+  in["runs"] = json::array();
+  for (const auto& r : runs_) in["runs"].push_back({{"label", r.label}, {"dir", r.dir.string()}, {"missing", r.missing}});
+  m["inputs"] = in;
+
+  const std::map<std::string, TimeSeries>* exp = exp_ ? &*exp_ : nullptr;
+  const std::map<std::string, TimeSeries>* vofp = nullptr;
+  std::map<std::string, TimeSeries> vof_sig;
+  if (vof_) {
+    vof_sig = vof_->pressure;
+    for (const auto& [k, v] : vof_->height) vof_sig[k] = v;
+    vofp = &vof_sig;
+  }
+  if (exp) {
+    json e = json::object();
+    for (const auto& [name, s] : *exp)
+      e[name] = is_pressure_probe(name) ? pressure_json(s, mp) : height_json(s, mp);
+    m["experiment"] = e;
+  }
+  if (vof_) {
+    json v = probe_block(vof_sig, exp, nullptr, mp);
+    v["wall_time_s"] = opt_num(vof_->wall_time_s);
+    v["execution_time_s"] = opt_num(vof_->execution_time_s);
+    v["end_time"] = opt_num(vof_->end_time);
+    if (vof_->water_volume && !vof_->water_volume->empty()) {
+      double a = vof_->water_volume->v.front(), b = vof_->water_volume->v.back();
+      v["water_volume"] = {{"initial", a}, {"final", b}, {"rel_change", a != 0 ? json((b - a) / a) : json(nullptr)}};
+    } else {
+      v["water_volume"] = nullptr;
+    }
+    v["surface_times"] = json::array();
+    for (const auto& s : vof_->surfaces) v["surface_times"].push_back(s.first);
+    m["vof"] = v;
+  }
+  m["runs"] = json::object();
+  for (auto& r : runs_) {
+    json j = probe_block(r.probes, exp, vofp, mp);
+    const auto& raw = r.info.raw;
+    j["dir"] = r.dir.string();
+    j["status"] = r.info.status;
+    j["end_time"] = opt_num(r.info.end_time);
+    j["steps"] = r.info.steps ? json(*r.info.steps) : json(nullptr);
+    j["wall_time_s"] = opt_num(r.info.wall_time_s);
+    j["spacing"] = opt_num(r.info.spacing);
+    j["overlap_spacing"] = opt_num(r.info.overlap_spacing);
+    j["particles"] = raw.contains("particles") ? raw["particles"] : json(nullptr);
+    j["ppe_iterations"] = raw.contains("ppe_iterations") ? raw["ppe_iterations"] : json(nullptr);
+    j["fluid_volume"] = raw.contains("fluid_volume") ? volume_json(raw["fluid_volume"]) : json(nullptr);
+    json surf = json::object();
+    surface_metrics(r, surf);
+    j["surface"] = surf;
+    m["runs"][r.label] = j;
+  }
+  metrics_ = std::move(m);
+  return metrics_;
+}
+
+void Comparison::surface_metrics(MpsRun& run, json& out) {
+  for (double t : opt_.surface_times) {
+    json j;
+    j["requested_time"] = t;
+    if (run.frames.empty()) {
+      j["note"] = "no particles.pvd";
+      out[time_key(t)] = j;
+      continue;
+    }
+    const auto& fr = nearest_frame(run.frames, t);
+    j["frame_time"] = fr.time;
+    j["frame_file"] = fs::relative(fr.file, run.dir).string();
+    ParticleFrame f = read_vtu(fr.file);
+    const Box* ov = run.info.overlap_region ? &*run.info.overlap_region : nullptr;
+    auto mask = composite_fluid_mask(f, ov);
+    std::size_t nfs = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) nfs += mask[i] && f.free_surface[i] == 1;
+    j["free_surface_particles"] = nfs;
+
+    const std::pair<double, fs::path>* vs = vof_ ? nearest_surface(*vof_, t) : nullptr;
+    if (!vs) {
+      j["note"] = vof_ ? "no VOF isosurface" : "no VOF case";
+      out[time_key(t)] = j;
+      continue;
+    }
+    j["vof_time"] = vs->first;
+    j["vof_file"] = vs->second.string();
+    auto& c = surf_cache_[vs->second.string()];
+    if (!c.pd) {
+      c.pd = read_surface(vs->second);
+      c.dist = std::make_shared<SurfaceDistance>(c.pd);
+    }
+    std::vector<double> whole, inside;
+    bool any_fine = std::any_of(f.level.begin(), f.level.end(), [](int l) { return l == 1; });
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (f.type[i] != 0 || f.free_surface[i] != 1) continue;
+      bool in_ov = ov && ov->contains(f.position[i]);
+      if (mask[i]) whole.push_back(c.dist->distance(f.position[i]));
+      if (in_ov && (!any_fine || f.level[i] == 1)) inside.push_back(mask[i] ? whole.back() : c.dist->distance(f.position[i]));
+    }
+    j["whole"] = dist_json(distance_stats(whole));
+    if (ov) j["overlap"] = dist_json(distance_stats(inside));
+
+    // depth maps
+    DepthGrid g = grid_for(run.info, opt_.depth_cell);
+    if (!run.info.spacing) {
+      j["depth"] = {{"note", "scene.resolution.spacing missing in run.json"}};
+    } else {
+      std::vector<Vec3> pos;
+      std::vector<double> vol;
+      double sc = *run.info.spacing, sf = run.info.overlap_spacing.value_or(sc);
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (mask[i]) {
+          pos.push_back(f.position[i]);
+          double s = f.level[i] == 1 ? sf : sc;
+          vol.push_back(s * s * s);
+        }
+      DepthSet d{time_key(t), run.label, depth_from_particles(g, pos, vol),
+                 depth_from_surface(g, c.pd, run.info.obstacles), {}};
+      d.diff = difference(d.mps, d.vof);
+      auto ds = diff_stats(d.diff);
+      j["depth"] = {{"cell", g.cell}, {"mean_abs_diff", ds.mean_abs}, {"max_abs_diff", ds.max_abs},
+                    {"cells", ds.cells}, {"mps_volume", volume(d.mps)}, {"vof_volume", volume(d.vof)}};
+      depth_.push_back(std::move(d));
+    }
+    out[time_key(t)] = j;
+  }
+}
+
+void Comparison::plot() {
+  GnuplotPlotter gp(opt_.out / "plots");
+  auto collect = [&](const std::string& name) {
+    std::vector<std::pair<std::string, const TimeSeries*>> s;
+    if (exp_ && exp_->count(name)) s.emplace_back("experiment", &exp_->at(name));
+    if (vof_) {
+      auto& src = is_pressure_probe(name) ? vof_->pressure : vof_->height;
+      if (src.count(name)) s.emplace_back("VOF", &src.at(name));
+    }
+    for (const auto& r : runs_)
+      if (r.probes.count(name)) s.emplace_back(r.label, &r.probes.at(name));
+    return s;
+  };
+  std::set<std::string> names;
+  for (const auto& r : runs_)
+    for (const auto& [n, s] : r.probes) names.insert(n);
+  if (vof_) {
+    for (const auto& [n, s] : vof_->pressure) names.insert(n);
+    for (const auto& [n, s] : vof_->height) names.insert(n);
+  }
+  if (exp_) for (const auto& [n, s] : *exp_) names.insert(n);
+  double tmax = 0;
+  for (const auto& r : runs_)
+    for (const auto& [n, s] : r.probes) if (!s.empty()) tmax = std::max(tmax, s.t_end());
+  if (tmax <= 0 && vof_) for (const auto& [n, s] : vof_->pressure) if (!s.empty()) tmax = std::max(tmax, s.t_end());
+  if (tmax <= 0) tmax = 8;
+  for (const std::string name : {"P1", "H2"}) {
+    auto s = collect(name);
+    bool p = name[0] == 'P';
+    plots_.push_back({p ? "pressure" : "height", name + " time history",
+                      "plots/" + gp.time_history(name, name + (p ? " pressure" : " water height"),
+                                                 p ? "p [Pa]" : "h [m]", s, std::make_pair(0.0, tmax))});
+    if (p)
+      plots_.push_back({"pressure", "P1 impact (0.3-0.7 s)",
+                        "plots/" + gp.time_history("P1_impact", "P1 impact", "p [Pa]", s, std::make_pair(0.3, 0.7))});
+  }
+  for (const auto& n : names) {
+    if (n == "P1" || n == "H2" || (!is_pressure_probe(n) && !is_height_probe(n))) continue;
+    bool p = is_pressure_probe(n);
+    plots_.push_back({p ? "pressure" : "height", n + " time history",
+                      "plots/" + gp.time_history(n, n + (p ? " pressure" : " water height"), p ? "p [Pa]" : "h [m]",
+                                                 collect(n), std::make_pair(0.0, tmax))});
+  }
+  for (const auto& d : depth_) {
+    std::string base = "depth_" + GnuplotPlotter::safe(d.label) + "_t" + d.key;
+    plots_.push_back({"depth", d.label + " depth t=" + d.key, "plots/" + gp.depth_map(base + "_mps", d.label + ": MPS depth h(x,y), t = " + d.key + " s", d.mps, false)});
+    plots_.push_back({"depth", "VOF depth t=" + d.key, "plots/" + gp.depth_map(base + "_vof", "VOF depth h(x,y), t = " + d.key + " s", d.vof, false)});
+    plots_.push_back({"depth", d.label + " - VOF t=" + d.key, "plots/" + gp.depth_map(base + "_diff", d.label + " - VOF depth difference, t = " + d.key + " s", d.diff, true)});
+  }
+  auto pts = [&](const char* probe, const char* metric) {
+    std::vector<GnuplotPlotter::Point> v;
+    auto add = [&](const std::string& label, const json& src) {
+      if (!src.contains("wall_time_s") || !src["wall_time_s"].is_number()) return;
+      if (!src.contains(probe) || !src[probe].contains("vs_exp")) return;
+      const auto& e = src[probe]["vs_exp"][metric];
+      if (e.is_number()) v.push_back({label, src["wall_time_s"].get<double>(), e.get<double>()});
+    };
+    if (metrics_.contains("vof")) add("VOF", metrics_["vof"]);
+    for (auto it = metrics_["runs"].begin(); it != metrics_["runs"].end(); ++it) add(it.key(), it.value());
+    return v;
+  };
+  plots_.push_back({"runtime", "run time vs P1 peak error",
+                    "plots/" + gp.scatter("runtime_P1", "wall time vs P1 peak error (vs experiment)", "wall time [s]",
+                                          "|peak - peak_exp| / peak_exp", pts("P1", "peak_rel_error"), true)});
+  plots_.push_back({"runtime", "run time vs H2 NMAE",
+                    "plots/" + gp.scatter("runtime_H2", "wall time vs H2 NMAE (vs experiment)", "wall time [s]",
+                                          "H2 NMAE", pts("H2", "nmae"), true)});
+  if (!gp.render())
+    for (const auto& e : gp.errors()) spdlog::warn("{}", e);
+  metrics_["plot_errors"] = gp.errors();
+}
+
+}  // namespace overmps::compare

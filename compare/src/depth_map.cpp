@@ -1,0 +1,124 @@
+#include "depth_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <vtkCell.h>
+#include <vtkPoints.h>
+
+namespace overmps::compare {
+
+int DepthGrid::nx() const { return std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell - 1e-9))); }
+int DepthGrid::ny() const { return std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell - 1e-9))); }
+double DepthGrid::area(int i, int j) const {
+  double w = std::min(x1, x0 + (i + 1) * cell) - (x0 + i * cell);
+  double h = std::min(y1, y0 + (j + 1) * cell) - (y0 + j * cell);
+  return w * h;
+}
+double DepthGrid::xc(int i) const { return 0.5 * (x0 + i * cell + std::min(x1, x0 + (i + 1) * cell)); }
+double DepthGrid::yc(int j) const { return 0.5 * (y0 + j * cell + std::min(y1, y0 + (j + 1) * cell)); }
+
+DepthMap depth_from_particles(const DepthGrid& g, const std::vector<Vec3>& pos,
+                              const std::vector<double>& volume) {
+  DepthMap m{g, std::vector<double>(static_cast<std::size_t>(g.nx() * g.ny()), 0.0)};
+  for (std::size_t k = 0; k < pos.size(); ++k) {
+    double x = pos[k][0], y = pos[k][1];
+    if (x < g.x0 || x > g.x1 || y < g.y0 || y > g.y1) continue;
+    int i = std::min(g.nx() - 1, static_cast<int>((x - g.x0) / g.cell));
+    int j = std::min(g.ny() - 1, static_cast<int>((y - g.y0) / g.cell));
+    m.at(i, j) += volume[k];
+  }
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 0; i < g.nx(); ++i) m.at(i, j) /= g.area(i, j);
+  return m;
+}
+
+DepthMap depth_from_surface(const DepthGrid& g, vtkPolyData* surface,
+                            const std::vector<Box>& obstacles, int sub) {
+  const int nx = g.nx(), ny = g.ny();
+  // The sample lines: sub x sub per cell, at sub-cell centres, nudged off the lattice.
+  const int lx = nx * sub, ly = ny * sub;
+  auto line_x = [&](int a) {
+    int i = a / sub;
+    double x0 = g.x0 + i * g.cell, x1 = std::min(g.x1, x0 + g.cell);
+    return x0 + (a % sub + 0.5) * (x1 - x0) / sub + 1.234567e-7;
+  };
+  auto line_y = [&](int b) {
+    int j = b / sub;
+    double y0 = g.y0 + j * g.cell, y1 = std::min(g.y1, y0 + g.cell);
+    return y0 + (b % sub + 0.5) * (y1 - y0) / sub + 2.345678e-7;
+  };
+  std::vector<double> lxs(lx), lys(ly);
+  for (int a = 0; a < lx; ++a) lxs[a] = line_x(a);
+  for (int b = 0; b < ly; ++b) lys[b] = line_y(b);
+  std::vector<std::vector<double>> cross(static_cast<std::size_t>(lx * ly));
+
+  double p[3][3];
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c) {
+    vtkCell* cell = surface->GetCell(c);
+    if (cell->GetNumberOfPoints() != 3) continue;
+    for (int k = 0; k < 3; ++k) surface->GetPoint(cell->GetPointId(k), p[k]);
+    double xmin = std::min({p[0][0], p[1][0], p[2][0]}), xmax = std::max({p[0][0], p[1][0], p[2][0]});
+    double ymin = std::min({p[0][1], p[1][1], p[2][1]}), ymax = std::max({p[0][1], p[1][1], p[2][1]});
+    double det = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
+    if (std::abs(det) < 1e-20) continue;  // vertical or degenerate in x-y
+    auto a0 = std::lower_bound(lxs.begin(), lxs.end(), xmin) - lxs.begin();
+    auto b0 = std::lower_bound(lys.begin(), lys.end(), ymin) - lys.begin();
+    for (auto a = a0; a < lx && lxs[a] <= xmax; ++a)
+      for (auto b = b0; b < ly && lys[b] <= ymax; ++b) {
+        double x = lxs[a], y = lys[b];
+        double l1 = ((x - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (y - p[0][1])) / det;
+        double l2 = ((p[1][0] - p[0][0]) * (y - p[0][1]) - (x - p[0][0]) * (p[1][1] - p[0][1])) / det;
+        double l0 = 1 - l1 - l2;
+        if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+        cross[static_cast<std::size_t>(a + lx * b)].push_back(l0 * p[0][2] + l1 * p[1][2] + l2 * p[2][2]);
+      }
+  }
+
+  DepthMap m{g, std::vector<double>(static_cast<std::size_t>(nx * ny), 0.0)};
+  for (int b = 0; b < ly; ++b)
+    for (int a = 0; a < lx; ++a) {
+      auto& z = cross[static_cast<std::size_t>(a + lx * b)];
+      std::sort(z.begin(), z.end());
+      z.erase(std::unique(z.begin(), z.end(), [](double u, double v) { return std::abs(u - v) < 1e-9; }), z.end());
+      double floor = 0;
+      for (const auto& o : obstacles)
+        if (o.contains_xy(lxs[a], lys[b])) floor = std::max(floor, o.max[2]);
+      double wet = 0;
+      long mcount = static_cast<long>(z.size());
+      for (long k = mcount - 1; k >= 1; k -= 2) wet += std::max(0.0, z[k] - std::max(floor, z[k - 1]));
+      if (mcount % 2 == 1) wet += std::max(0.0, z[0] - floor);
+      m.at(a / sub, b / sub) += wet / (sub * sub);
+    }
+  return m;
+}
+
+DepthMap difference(const DepthMap& a, const DepthMap& b) {
+  DepthMap d = a;
+  for (std::size_t k = 0; k < d.h.size(); ++k) d.h[k] = a.h[k] - b.h[k];
+  return d;
+}
+
+DepthDiffStats diff_stats(const DepthMap& d) {
+  DepthDiffStats s;
+  double sum = 0;
+  for (double v : d.h) {
+    if (!std::isfinite(v)) continue;
+    sum += std::abs(v);
+    s.max_abs = std::max(s.max_abs, std::abs(v));
+    ++s.cells;
+  }
+  if (s.cells) s.mean_abs = sum / static_cast<double>(s.cells);
+  return s;
+}
+
+double volume(const DepthMap& m) {
+  double v = 0;
+  for (int j = 0; j < m.grid.ny(); ++j)
+    for (int i = 0; i < m.grid.nx(); ++i)
+      if (std::isfinite(m.at(i, j))) v += m.at(i, j) * m.grid.area(i, j);
+  return v;
+}
+
+}  // namespace overmps::compare

@@ -1,0 +1,56 @@
+#pragma once
+// Water-depth maps h(x, y) on a regular grid of square cells, from particles and from a VOF
+// isosurface, and their difference.
+#include <vector>
+
+#include <vtkPolyData.h>
+
+#include "box.hpp"
+
+namespace overmps::compare {
+
+struct DepthGrid {
+  double x0 = 0, y0 = 0, x1 = 3.22, y1 = 1.0, cell = 0.04;
+  int nx() const;
+  int ny() const;
+  /// Area of cell (i, j) inside [x0, x1] x [y0, y1] (the last row/column may be partial).
+  double area(int i, int j) const;
+  double xc(int i) const;  ///< centre of column i (of the clipped cell)
+  double yc(int j) const;
+};
+
+struct DepthMap {
+  DepthGrid grid;
+  std::vector<double> h;  ///< index i + nx * j; NaN where undefined
+  double& at(int i, int j) { return h[static_cast<std::size_t>(i + grid.nx() * j)]; }
+  double at(int i, int j) const { return h[static_cast<std::size_t>(i + grid.nx() * j)]; }
+};
+
+/// Particle depth: h(cell) = sum over the particles in the column of volume_p / area(cell),
+/// with volume_p = spacing_p^3 (the particle's level spacing). Particles outside the grid are
+/// ignored.
+DepthMap depth_from_particles(const DepthGrid& g, const std::vector<Vec3>& pos,
+                              const std::vector<double>& volume);
+
+/// Isosurface depth: per cell, `sub` x `sub` vertical lines; along each, the crossings z_1 <
+/// ... < z_m with the (triangulated) surface split the line into wet and dry parts, the top
+/// (above every crossing) being dry: wet = [z_{m-1}, z_m], [z_{m-3}, z_{m-2}], ... and, when m
+/// is odd, [floor, z_1]. floor = 0, or the top of an obstacle whose x-y footprint holds the
+/// line; wet parts below the floor are cut. h(cell) = mean over the lines of the wet length.
+DepthMap depth_from_surface(const DepthGrid& g, vtkPolyData* surface,
+                            const std::vector<Box>& obstacles, int sub = 4);
+
+/// a - b cell by cell (NaN where either is NaN); grids must be equal.
+DepthMap difference(const DepthMap& a, const DepthMap& b);
+
+/// mean over the finite cells of |h|, and the max; count of finite cells.
+struct DepthDiffStats {
+  double mean_abs = 0, max_abs = 0;
+  std::size_t cells = 0;
+};
+DepthDiffStats diff_stats(const DepthMap& d);
+
+/// Water volume of a depth map: sum h * area over finite cells.
+double volume(const DepthMap& m);
+
+}  // namespace overmps::compare

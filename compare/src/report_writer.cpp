@@ -1,0 +1,184 @@
+#include "report_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <string>
+
+namespace overmps::compare {
+
+using nlohmann::json;
+
+namespace {
+
+const json& get(const json& j, std::initializer_list<const char*> path) {
+  static const json null = nullptr;
+  const json* c = &j;
+  for (const char* k : path) {
+    if (!c->is_object() || !c->contains(k)) return null;
+    c = &(*c)[k];
+  }
+  return *c;
+}
+
+std::string f(const json& v, const char* fmt = "%.4g", double scale = 1.0) {
+  if (!v.is_number()) return "–";
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, v.get<double>() * scale);
+  return b;
+}
+std::string pct(const json& v) { return v.is_number() ? f(v, "%.1f %%", 100.0) : "–"; }
+
+struct Source {
+  std::string label;
+  const json* j;
+};
+
+std::vector<Source> sources(const json& m, bool with_exp) {
+  std::vector<Source> s;
+  if (with_exp && m.contains("experiment")) s.push_back({"experiment", &m["experiment"]});
+  if (m.contains("vof")) s.push_back({"VOF", &m["vof"]});
+  if (m.contains("runs"))
+    for (auto it = m["runs"].begin(); it != m["runs"].end(); ++it) s.push_back({it.key(), &it.value()});
+  return s;
+}
+
+std::set<std::string> probe_names(const json& m, char c) {
+  std::set<std::string> n;
+  for (const auto& s : sources(m, true))
+    for (auto it = s.j->begin(); it != s.j->end(); ++it)
+      if (is_pressure_probe(it.key()) && c == 'P') n.insert(it.key());
+      else if (is_height_probe(it.key()) && c == 'H') n.insert(it.key());
+  return n;
+}
+
+void pressure_table(std::ostream& o, const json& m, const std::string& p) {
+  o << "\n### " << p << "\n\n| source | peak [Pa] | peak time [s] | onset (1 kPa) [s] | peak err vs exp | "
+       "peak-time err vs exp [s] | window RMS vs exp | peak err vs VOF | peak-time err vs VOF [s] | window RMS vs VOF |\n"
+       "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& s : sources(m, true)) {
+    const json& x = get(*s.j, {p.c_str()});
+    if (x.is_null()) continue;
+    o << "| " << s.label << " | " << f(x["peak"], "%.0f") << " | " << f(x["peak_time"], "%.4f") << " | "
+      << f(get(x, {"onset_time"}), "%.4f") << " | " << pct(get(x, {"vs_exp", "peak_rel_error"})) << " | "
+      << f(get(x, {"vs_exp", "peak_time_error"}), "%+.4f") << " | " << pct(get(x, {"vs_exp", "window_rms_error"}))
+      << " | " << pct(get(x, {"vs_vof", "peak_rel_error"})) << " | " << f(get(x, {"vs_vof", "peak_time_error"}), "%+.4f")
+      << " | " << pct(get(x, {"vs_vof", "window_rms_error"})) << " |\n";
+  }
+}
+
+void height_table(std::ostream& o, const json& m, const std::string& h) {
+  o << "\n### " << h << "\n\n| source | arrival [s] | max [m] | max time [s] | NMAE vs exp | arrival err vs exp [s] | "
+       "NMAE vs VOF | arrival err vs VOF [s] |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& s : sources(m, true)) {
+    const json& x = get(*s.j, {h.c_str()});
+    if (x.is_null()) continue;
+    o << "| " << s.label << " | " << f(get(x, {"arrival_time"}), "%.4f") << " | " << f(x["max"], "%.4f") << " | "
+      << f(x["max_time"], "%.3f") << " | " << pct(get(x, {"vs_exp", "nmae"})) << " | "
+      << f(get(x, {"vs_exp", "arrival_time_error"}), "%+.4f") << " | " << pct(get(x, {"vs_vof", "nmae"})) << " | "
+      << f(get(x, {"vs_vof", "arrival_time_error"}), "%+.4f") << " |\n";
+  }
+}
+
+void images(std::ostream& o, const std::vector<PlotRef>& plots, const std::string& section) {
+  for (const auto& p : plots)
+    if (p.section == section) o << "\n![" << p.title << "](" << p.file << ")\n";
+}
+
+}  // namespace
+
+void write_report(const std::filesystem::path& file, const json& m, const std::vector<PlotRef>& plots,
+                  const std::vector<CriterionResult>& criteria, bool criteria_given) {
+  std::ofstream o(file);
+  o << "# overmps-compare report\n\nMARIN 3-D dam break with a box (SPHERIC Test 2, Kleefsman et al. 2005): "
+       "MPS runs against the OpenFOAM VOF reference and the measurements. All figures are in `metrics.json`.\n\n";
+  o << "## Inputs\n\n";
+  const json& in = m["inputs"];
+  const json& e = in["experiment"];
+  if (e.value("available", false))
+    o << "- experiment: `" << e.value("file", "") << "` (" << e.value("note", "") << ")\n";
+  else
+    o << "- experiment: **not available** (" << e.value("note", "") << (e.contains("file") ? ": `" + e["file"].get<std::string>() + "`" : "")
+      << "); MPS is compared against VOF only\n";
+  const json& v = in["vof"];
+  if (v.value("available", false)) {
+    o << "- VOF case: `" << v.value("dir", "") << "`";
+    if (!v["missing"].empty()) {
+      o << "; missing:";
+      for (const auto& x : v["missing"]) o << " `" << x.get<std::string>() << "`";
+    }
+    o << "\n";
+  } else {
+    o << "- VOF case: **not available** (" << v.value("note", "") << ")\n";
+  }
+  for (const auto& r : in["runs"]) {
+    o << "- MPS run `" << r["label"].get<std::string>() << "`: `" << r["dir"].get<std::string>() << "`";
+    const json& rj = get(m, {"runs"})[r["label"].get<std::string>()];
+    o << ", status " << (rj.value("status", "").empty() ? "?" : rj.value("status", "")) << ", end time "
+      << f(rj["end_time"]) << " s, " << f(rj["steps"], "%.0f") << " steps";
+    if (!r["missing"].empty()) {
+      o << "; missing:";
+      for (const auto& x : r["missing"]) o << " `" << x.get<std::string>() << "`";
+    }
+    o << "\n";
+  }
+  o << "\nSignals are resampled to a common 1 kHz clock by linear interpolation; no time shift is applied. "
+       "Peak errors are |peak - peak_ref| / peak_ref; window RMS is over [onset_ref - 0.02, onset_ref + 0.1] s, "
+       "normalised by the reference peak; NMAE is mean |h - h_ref| / max h_ref over the common time range.\n";
+
+  if (criteria_given) {
+    o << "\n## Criteria\n\n| metric | result | detail |\n|---|---|---|\n";
+    for (const auto& c : criteria) o << "| `" << c.name << "` | " << (c.pass ? "pass" : "**FAIL**") << " | " << c.message << " |\n";
+    if (criteria.empty()) o << "| (none) | | |\n";
+  }
+
+  o << "\n## Pressure\n";
+  auto pn = probe_names(m, 'P');
+  if (pn.count("P1")) pressure_table(o, m, "P1");
+  images(o, plots, "pressure");
+  for (const auto& p : pn) if (p != "P1") pressure_table(o, m, p);
+
+  o << "\n## Water height\n";
+  auto hn = probe_names(m, 'H');
+  if (hn.count("H2")) height_table(o, m, "H2");
+  images(o, plots, "height");
+  for (const auto& h : hn) if (h != "H2") height_table(o, m, h);
+
+  o << "\n## Free surface\n\nDistance from the MPS free-surface particles (fluid, `free_surface == 1`; fine level inside "
+       "the overlap region) of the frame nearest each time to the VOF alpha = 0.5 isosurface; depth maps h(x, y) "
+       "(MPS: particle volume per column / cell area; VOF: wet length of vertical lines through the isosurface).\n\n"
+       "| run | time [s] | MPS frame [s] | VOF surface [s] | points | mean [m] | p95 [m] | max [m] | overlap points | "
+       "overlap mean [m] | overlap p95 [m] | overlap max [m] | depth mean abs diff [m] |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  if (m.contains("runs"))
+    for (auto it = m["runs"].begin(); it != m["runs"].end(); ++it)
+      for (auto st = it.value()["surface"].begin(); st != it.value()["surface"].end(); ++st) {
+        const json& s = st.value();
+        o << "| " << it.key() << " | " << st.key() << " | " << f(get(s, {"frame_time"}), "%.4f") << " | "
+          << f(get(s, {"vof_time"}), "%.4f") << " | " << f(get(s, {"whole", "count"}), "%.0f") << " | "
+          << f(get(s, {"whole", "mean"})) << " | " << f(get(s, {"whole", "p95"})) << " | " << f(get(s, {"whole", "max"}))
+          << " | " << f(get(s, {"overlap", "count"}), "%.0f") << " | " << f(get(s, {"overlap", "mean"})) << " | "
+          << f(get(s, {"overlap", "p95"})) << " | " << f(get(s, {"overlap", "max"})) << " | "
+          << f(get(s, {"depth", "mean_abs_diff"})) << " |";
+        if (s.contains("note")) o << " " << s["note"].get<std::string>();
+        o << "\n";
+      }
+  images(o, plots, "depth");
+
+  o << "\n## Run time against error\n\n| source | wall time [s] | end time [s] | particles | P1 peak err vs exp | "
+       "P1 window RMS vs exp | H2 NMAE vs exp |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& s : sources(m, false)) {
+    o << "| " << s.label << " | " << f(get(*s.j, {"wall_time_s"}), "%.1f") << " | " << f(get(*s.j, {"end_time"}), "%.3f")
+      << " | " << f(get(*s.j, {"particles", "total"}), "%.0f") << " | " << pct(get(*s.j, {"P1", "vs_exp", "peak_rel_error"}))
+      << " | " << pct(get(*s.j, {"P1", "vs_exp", "window_rms_error"})) << " | " << pct(get(*s.j, {"H2", "vs_exp", "nmae"}))
+      << " |\n";
+  }
+  images(o, plots, "runtime");
+  if (m.contains("plot_errors") && !m["plot_errors"].empty()) {
+    o << "\n## Plot problems\n\n";
+    for (const auto& x : m["plot_errors"]) o << "- " << x.get<std::string>() << "\n";
+  }
+}
+
+}  // namespace overmps::compare

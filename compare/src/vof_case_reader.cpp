@@ -1,0 +1,120 @@
+#include "vof_case_reader.hpp"
+
+#include <cmath>
+#include <regex>
+
+#include "foam_table_reader.hpp"
+#include "input_error.hpp"
+#include "text_table.hpp"
+
+namespace overmps::compare {
+
+namespace fs = std::filesystem;
+
+TimeSeries height_from_alpha_probes(const FoamTable& t, const fs::path& file) {
+  TimeSeries h;
+  auto loc = probe_locations(t);
+  std::size_t n = t.rows.empty() ? loc.size() : t.rows.front().size() - 1;
+  if (n < 2) return h;
+  double dz;
+  if (loc.size() == n) {
+    dz = (loc.back()[2] - loc.front()[2]) / static_cast<double>(n - 1);
+  } else {
+    throw InputError(file, "probe coordinates (# Probe N (x y z)) missing or not matching the "
+                           "number of columns; cannot derive dz");
+  }
+  dz = std::abs(dz);
+  for (const auto& r : t.rows) {
+    double s = 0;
+    for (std::size_t i = 1; i < r.size(); ++i) s += r[i];
+    h.push(r[0], s * dz);
+  }
+  normalise(h);
+  return h;
+}
+
+void read_interfoam_log(const fs::path& file, VofCase& c) {
+  std::regex exec(R"(ExecutionTime\s*=\s*([0-9.eE+-]+)\s*s\s+ClockTime\s*=\s*([0-9.eE+-]+)\s*s)");
+  std::regex time(R"(^Time\s*=\s*([0-9.eE+-]+)\s*$)");
+  for (const auto& l : read_lines(file)) {
+    std::smatch m;
+    std::string s = trim(l);
+    if (std::regex_search(s, m, exec)) {
+      c.execution_time_s = std::atof(m[1].str().c_str());
+      c.wall_time_s = std::atof(m[2].str().c_str());
+    } else if (std::regex_match(s, m, time)) {
+      c.end_time = std::atof(m[1].str().c_str());
+    }
+  }
+}
+
+VofCase read_vof_case(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir, "VOF case directory not found");
+  VofCase c;
+  c.dir = dir;
+  fs::path pp = dir / "postProcessing";
+
+  auto p = read_merged_foam_table(pp / "probes", "p", &c.files_read);
+  if (p.rows.empty()) {
+    c.missing.push_back("postProcessing/probes/<t0>/p");
+  } else {
+    std::size_t n = p.rows.front().size() - 1;
+    for (std::size_t k = 0; k < n; ++k) {
+      TimeSeries s;
+      for (const auto& r : p.rows) s.push(r[0], r[k + 1]);
+      normalise(s);
+      c.pressure["P" + std::to_string(k + 1)] = std::move(s);
+    }
+  }
+
+  for (int k = 1; k <= 4; ++k) {
+    std::string name = "height" + std::string("H") + std::to_string(k);
+    std::vector<fs::path> used;
+    auto t = read_merged_foam_table(pp / name, "alpha.water", &used);
+    if (t.rows.empty()) {
+      c.missing.push_back("postProcessing/" + name + "/<t0>/alpha.water");
+      continue;
+    }
+    c.files_read.insert(c.files_read.end(), used.begin(), used.end());
+    c.height["H" + std::to_string(k)] = height_from_alpha_probes(t, used.front());
+  }
+
+  for (const auto& [t, d] : time_directories(pp / "freeSurface")) {
+    for (const auto& e : fs::directory_iterator(d)) {
+      auto ext = e.path().extension().string();
+      if (e.is_regular_file() && (ext == ".vtk" || ext == ".vtp")) {
+        c.surfaces.emplace_back(t, e.path());
+        break;
+      }
+    }
+  }
+  if (c.surfaces.empty()) c.missing.push_back("postProcessing/freeSurface/<time>/*.vtk");
+
+  auto wv = read_merged_foam_table(pp / "waterVolume", "volFieldValue.dat", &c.files_read);
+  if (wv.rows.empty() || wv.rows.front().size() < 2) {
+    c.missing.push_back("postProcessing/waterVolume/<t0>/volFieldValue.dat");
+  } else {
+    TimeSeries s;
+    for (const auto& r : wv.rows) s.push(r[0], r[1]);
+    normalise(s);
+    c.water_volume = std::move(s);
+  }
+
+  if (fs::is_regular_file(dir / "log.interFoam")) {
+    read_interfoam_log(dir / "log.interFoam", c);
+    c.files_read.push_back(dir / "log.interFoam");
+    if (!c.wall_time_s) c.missing.push_back("log.interFoam: ExecutionTime/ClockTime line");
+  } else {
+    c.missing.push_back("log.interFoam");
+  }
+  return c;
+}
+
+const std::pair<double, fs::path>* nearest_surface(const VofCase& c, double time) {
+  const std::pair<double, fs::path>* best = nullptr;
+  for (const auto& s : c.surfaces)
+    if (!best || std::abs(s.first - time) < std::abs(best->first - time)) best = &s;
+  return best;
+}
+
+}  // namespace overmps::compare
