@@ -1,0 +1,17 @@
+# Unit tests of overmps-compare (label: compare). Fixtures are written by the tests into temp
+# directories; no third-party data is read.
+add_executable(overmps_compare_tests
+  test_fixtures.cpp
+  test_readers.cpp
+  test_foam_reader.cpp
+  test_metrics.cpp
+  test_surface.cpp
+  test_criteria.cpp
+  test_app.cpp
+)
+target_link_libraries(overmps_compare_tests PRIVATE overmps_compare_lib GTest::gtest_main
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+target_compile_definitions(overmps_compare_tests PRIVATE
+  OVERMPS_COMPARE_EXE="$<TARGET_FILE:overmps-compare>")
+add_dependencies(overmps_compare_tests overmps-compare)
+gtest_discover_tests(overmps_compare_tests PROPERTIES LABELS compare DISCOVERY_TIMEOUT 60)

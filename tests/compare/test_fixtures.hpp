@@ -1,0 +1,49 @@
+#pragma once
+// Fixture writers for the compare tests: every input is written into a fresh temp dir.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "box.hpp"
+
+namespace overmps::compare::testing {
+
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::filesystem::path& path() const { return dir_; }
+  std::filesystem::path operator/(const std::string& s) const { return dir_ / s; }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+/// Writes text to file, creating parent directories.
+void write_file(const std::filesystem::path& file, const std::string& text);
+
+struct FixtureParticle {
+  Vec3 x;
+  int type = 0, free_surface = 0, level = 0;
+};
+
+/// A .vtu with point arrays pressure, velocity, type, free_surface, number_density and
+/// (if with_level) level, binary appended XML like `overmps run` writes.
+void write_vtu(const std::filesystem::path& file, const std::vector<FixtureParticle>& p,
+               bool with_level = true);
+
+/// A horizontal plane z = z0 over [x0, x1] x [y0, y1], n x n quads split into triangles;
+/// .vtp (XML) or .vtk (legacy) by the extension.
+void write_plane(const std::filesystem::path& file, double z0, double x0, double x1, double y0,
+                 double y1, int n);
+
+/// A sphere of radius r about c (vtkSphereSource-like UV sphere), .vtp or .vtk.
+void write_sphere(const std::filesystem::path& file, const Vec3& c, double r, int n);
+
+/// A complete MPS run directory: probes.csv (given text), run.json (given text), and when
+/// frames is non-empty particles.pvd + vtk/particles_NNNNN.vtu at the given times.
+void write_mps_run(const std::filesystem::path& dir, const std::string& probes_csv,
+                   const std::string& run_json,
+                   const std::vector<std::pair<double, std::vector<FixtureParticle>>>& frames = {});
+
+}  // namespace overmps::compare::testing

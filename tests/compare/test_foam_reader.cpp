@@ -1,0 +1,103 @@
+// OpenFOAM output readers: probes with a restart (two start-time directories), alpha height
+// columns, volFieldValue, the interFoam log, and a whole case with parts missing.
+#include <gtest/gtest.h>
+
+#include "foam_table_reader.hpp"
+#include "input_error.hpp"
+#include "test_fixtures.hpp"
+#include "vof_case_reader.hpp"
+
+using namespace overmps::compare;
+using namespace overmps::compare::testing;
+
+namespace {
+std::string probes_header() {
+  return "# Probe 0 (0.8245 0.471 0.021)\n# Probe 1 (0.8245 0.471 0.061)\n"
+         "#       Probe             0             1\n#        Time\n";
+}
+}  // namespace
+
+TEST(FoamProbes, LocationsAndRows) {
+  TempDir d;
+  write_file(d / "p", probes_header() + "0.001 1.5 2.5\n0.002 3 4\n");
+  auto t = read_foam_table(d / "p");
+  auto loc = probe_locations(t);
+  ASSERT_EQ(loc.size(), 2u);
+  EXPECT_DOUBLE_EQ(loc[1][2], 0.061);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(t.rows[1][2], 4);
+}
+
+TEST(FoamProbes, RestartDirectoriesAreMergedLaterOverriding) {
+  TempDir d;
+  auto pp = d / "case" / "postProcessing" / "probes";
+  write_file(pp / "0" / "p", probes_header() + "0.1 1 1\n0.2 2 2\n0.3 3 3\n0.4 4 4\n");
+  // restart from 0.25: 0.3 and 0.4 are overridden; note "0.25" sorts after "0" but the
+  // numeric order matters ("0.25" < "1")
+  write_file(pp / "0.25" / "p", probes_header() + "0.3 30 30\n0.5 50 50\n");
+  write_file(pp / "1" / "p", probes_header() + "1.0 100 100\n");
+  auto t = read_merged_foam_table(pp, "p");
+  ASSERT_EQ(t.rows.size(), 5u);
+  EXPECT_DOUBLE_EQ(t.rows[0][0], 0.1);
+  EXPECT_DOUBLE_EQ(t.rows[1][0], 0.2);
+  EXPECT_DOUBLE_EQ(t.rows[2][0], 0.3);
+  EXPECT_DOUBLE_EQ(t.rows[2][1], 30);  // from the restart directory
+  EXPECT_DOUBLE_EQ(t.rows[3][0], 0.5);
+  EXPECT_DOUBLE_EQ(t.rows[4][1], 100);
+}
+
+TEST(FoamProbes, BadNumberNamesLine) {
+  TempDir d;
+  write_file(d / "p", probes_header() + "0.001 1.5 2.5\n0.002 x 4\n");
+  try {
+    read_foam_table(d / "p");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 6);
+  }
+}
+
+TEST(FoamCase, ReadsHeightsVolumeLogAndSurfaces) {
+  TempDir d;
+  auto c = d / "case";
+  auto pp = c / "postProcessing";
+  write_file(pp / "probes" / "0" / "p", probes_header() + "0.001 1 2\n0.002 1000 2000\n");
+  // H2: 5 probes at z = 0.1, 0.3, ... 0.9 (dz = 0.2): alpha 1 1 0.5 0 0 -> h = 2.5 * 0.2 = 0.5
+  std::string hh;
+  for (int i = 0; i < 5; ++i) hh += "# Probe " + std::to_string(i) + " (0.992 0.5 " + std::to_string(0.1 + 0.2 * i) + ")\n";
+  hh += "#  Probe 0 1 2 3 4\n#  Time\n";
+  write_file(pp / "heightH2" / "0" / "alpha.water", hh + "0.001 1 1 0.5 0 0\n0.002 1 1 1 1 0\n");
+  write_file(pp / "waterVolume" / "0" / "volFieldValue.dat",
+             "# Region : all\n# Cells : 10\n# Volume : 3.2\n# Time volIntegrate(alpha.water)\n0.00012 0.6754\n0.5 0.6750\n");
+  write_file(pp / "freeSurface" / "0.56" / "freeSurface.vtp", "");
+  write_file(pp / "freeSurface" / "0.54" / "freeSurface.vtp", "");
+  write_file(c / "log.interFoam", "Time = 0.001\n\nExecutionTime = 1.5 s  ClockTime = 2 s\n\nTime = 0.002\n"
+                                  "ExecutionTime = 3.25 s  ClockTime = 4 s\n\nEnd\n");
+  auto v = read_vof_case(c);
+  ASSERT_EQ(v.pressure.size(), 2u);
+  EXPECT_DOUBLE_EQ(v.pressure.at("P2").v[1], 2000);
+  ASSERT_EQ(v.height.count("H2"), 1u);
+  EXPECT_NEAR(v.height.at("H2").v[0], 0.5, 1e-12);
+  EXPECT_NEAR(v.height.at("H2").v[1], 0.8, 1e-12);
+  EXPECT_EQ(v.height.count("H1"), 0u);
+  ASSERT_TRUE(v.water_volume.has_value());
+  EXPECT_DOUBLE_EQ(v.water_volume->v.back(), 0.6750);
+  EXPECT_DOUBLE_EQ(*v.wall_time_s, 4);
+  EXPECT_DOUBLE_EQ(*v.execution_time_s, 3.25);
+  EXPECT_DOUBLE_EQ(*v.end_time, 0.002);
+  ASSERT_EQ(v.surfaces.size(), 2u);
+  EXPECT_DOUBLE_EQ(nearest_surface(v, 0.561)->first, 0.56);
+  // H1, H3, H4 missing are reported, not fatal
+  int missing_heights = 0;
+  for (const auto& m : v.missing) missing_heights += m.find("heightH") != std::string::npos;
+  EXPECT_EQ(missing_heights, 3);
+}
+
+TEST(FoamCase, EmptyCaseReportsEverythingMissingAndAbsentDirThrows) {
+  TempDir d;
+  std::filesystem::create_directories(d / "empty");
+  auto v = read_vof_case(d / "empty");
+  EXPECT_TRUE(v.pressure.empty());
+  EXPECT_GE(v.missing.size(), 7u);  // probes, 4 heights, surface, volume, log
+  EXPECT_THROW(read_vof_case(d / "nope"), InputError);
+}

@@ -1,0 +1,140 @@
+// Readers of the MPS run output and of the experiment file, on fixtures written here.
+#include <gtest/gtest.h>
+
+#include "experiment_reader.hpp"
+#include "input_error.hpp"
+#include "particle_frames.hpp"
+#include "probes_csv_reader.hpp"
+#include "run_info_reader.hpp"
+#include "test_fixtures.hpp"
+
+using namespace overmps::compare;
+using namespace overmps::compare::testing;
+
+TEST(ProbesCsv, ReadsColumnsByNameWithUnevenTime) {
+  TempDir d;
+  write_file(d / "probes.csv", "time,P1,H2\n0,0,0.001\n0.0007,100.5,0.002\n0.0021,-3,0.25\n");
+  auto p = read_probes_csv(d / "probes.csv");
+  ASSERT_EQ(p.size(), 2u);
+  ASSERT_EQ(p.at("P1").size(), 3u);
+  EXPECT_DOUBLE_EQ(p.at("P1").t[1], 0.0007);
+  EXPECT_DOUBLE_EQ(p.at("P1").v[1], 100.5);
+  EXPECT_DOUBLE_EQ(p.at("H2").v[2], 0.25);
+  EXPECT_NEAR(p.at("P1").at(0.0014), (100.5 - 3) / 2, 1e-9);  // midway, linear
+}
+
+TEST(ProbesCsv, MalformedRowNamesFileAndLine) {
+  TempDir d;
+  write_file(d / "probes.csv", "time,P1\n0,1\n0.001,abc\n");
+  try {
+    read_probes_csv(d / "probes.csv");
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("probes.csv:3"), std::string::npos) << e.what();
+  }
+  write_file(d / "short.csv", "time,P1,P2\n0,1,2\n0.001,1\n");
+  EXPECT_THROW(read_probes_csv(d / "short.csv"), InputError);
+  write_file(d / "nohdr.csv", "t,P1\n0,1\n");
+  EXPECT_THROW(read_probes_csv(d / "nohdr.csv"), InputError);
+  EXPECT_THROW(read_probes_csv(d / "absent.csv"), InputError);
+}
+
+TEST(RunJson, ReadsSummaryAndScene) {
+  TempDir d;
+  write_file(d / "run.json", R"({"status": "completed", "end_time": 1.0, "steps": 1234,
+    "wall_time_s": 56.5, "particles": {"fluid": 10, "wall": 5, "dummy": 3, "total": 18},
+    "ppe_iterations": {"mean": 30, "max": 80}, "fluid_volume": {"initial": 0.6754, "final": 0.67},
+    "scene": {"name": "kleefsman-ov", "resolution": {"spacing": 0.04},
+      "geometry": {"tank": {"min": [0,0,0], "max": [3.22,1,1]},
+                   "obstacles": [{"min": [0.6635,0.295,0], "max": [0.8245,0.698,0.161]}]},
+      "overlap": {"spacing": 0.02, "region": {"min": [0.4,0,0], "max": [1.2,1,0.6]}}}})");
+  auto r = read_run_info(d / "run.json");
+  EXPECT_EQ(r.status, "completed");
+  EXPECT_EQ(r.scene_name, "kleefsman-ov");
+  EXPECT_DOUBLE_EQ(*r.wall_time_s, 56.5);
+  EXPECT_EQ(*r.steps, 1234);
+  EXPECT_DOUBLE_EQ(*r.spacing, 0.04);
+  ASSERT_TRUE(r.overlap_region.has_value());
+  EXPECT_DOUBLE_EQ(r.overlap_region->max[0], 1.2);
+  EXPECT_DOUBLE_EQ(*r.overlap_spacing, 0.02);
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.obstacles[0].max[2], 0.161);
+}
+
+TEST(RunJson, MalformedJsonNamesLine) {
+  TempDir d;
+  write_file(d / "run.json", "{\n  \"status\": \"completed\",\n  \"steps\": ,\n}\n");
+  try {
+    read_run_info(d / "run.json");
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3) << e.what();
+  }
+}
+
+TEST(ParticleFrames, PvdListsFramesAndVtuArraysAreRead) {
+  TempDir d;
+  std::vector<FixtureParticle> a = {{{0.1, 0.2, 0.3}, 0, 1, 0}, {{1, 1, 1}, 1, 0, 0}, {{2, 0.5, 0.1}, 0, 0, 1}};
+  write_mps_run(d / "run", "time,P1\n0,0\n", "{}", {{0.0, a}, {0.54, a}, {0.58, a}});
+  auto pvd = read_pvd(d / "run" / "particles.pvd");
+  ASSERT_EQ(pvd.size(), 3u);
+  EXPECT_DOUBLE_EQ(pvd[1].time, 0.54);
+  const auto& near = nearest_frame(pvd, 0.561);
+  EXPECT_DOUBLE_EQ(near.time, 0.58);
+  EXPECT_DOUBLE_EQ(nearest_frame(pvd, 0.559).time, 0.54);
+  auto f = read_vtu(near.file);
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_DOUBLE_EQ(f.position[2][0], 2.0);
+  EXPECT_EQ(f.type[1], 1);
+  EXPECT_EQ(f.free_surface[0], 1);
+  EXPECT_EQ(f.level[2], 1);
+}
+
+TEST(ParticleFrames, LevelAbsentMeansCoarseAndCompositeMask) {
+  TempDir d;
+  std::vector<FixtureParticle> p = {{{0.5, 0.5, 0.1}, 0, 1, 1}, {{0.5, 0.5, 0.1}, 0, 1, 1},
+                                    {{2.0, 0.5, 0.1}, 0, 1, 0}, {{0.5, 0.5, 0.1}, 2, 0, 0}};
+  write_vtu(d / "nolevel.vtu", p, false);
+  auto f = read_vtu(d / "nolevel.vtu");
+  for (int l : f.level) EXPECT_EQ(l, 0);
+  write_vtu(d / "level.vtu", {{{0.5, 0.5, 0.1}, 0, 1, 1}, {{0.55, 0.5, 0.1}, 0, 1, 0},
+                              {{2.0, 0.5, 0.1}, 0, 1, 0}, {{0.5, 0.5, 0.1}, 2, 0, 0}});
+  auto g = read_vtu(d / "level.vtu");
+  Box ov{{0, 0, 0}, {1, 1, 1}};
+  auto m = composite_fluid_mask(g, &ov);
+  EXPECT_TRUE(m[0]);   // fine inside the overlap
+  EXPECT_FALSE(m[1]);  // coarse inside the overlap: replaced by the fine level
+  EXPECT_TRUE(m[2]);   // coarse outside
+  EXPECT_FALSE(m[3]);  // dummy
+  EXPECT_THROW(read_vtu(d / "missing.vtu"), InputError);
+}
+
+TEST(Experiment, SwapsH1AndH3AndReadsAllColumns) {
+  TempDir d;
+  // 13 columns; file-labelled H1 (col 10) = 0.11.., labelled H3 (col 12) = 0.33..
+  write_file(d / "exp.dat",
+             "Time (s) P1 (Pa) P2 (Pa) P3 (Pa) P4 (Pa) P5 (Pa) P6 (Pa) P7 (Pa) P8 (Pa) H1 (m) H2 (m) H3 (m) H4 (m)\n"
+             "0.0 1 2 3 4 5 6 7 8 0.11 0.22 0.33 0.44\n"
+             "0.001007 10 20 30 40 50 60 70 80 0.111 0.222 0.333 0.444\n \n");
+  auto e = read_experiment(d / "exp.dat");
+  ASSERT_EQ(e.size(), 12u);
+  EXPECT_DOUBLE_EQ(e.at("P1").v[1], 10);
+  EXPECT_DOUBLE_EQ(e.at("P8").v[0], 8);
+  EXPECT_DOUBLE_EQ(e.at("H1").v[0], 0.33);  // true H1 (x = 0.496) is the column labelled H3
+  EXPECT_DOUBLE_EQ(e.at("H3").v[0], 0.11);
+  EXPECT_DOUBLE_EQ(e.at("H2").v[1], 0.222);
+  EXPECT_DOUBLE_EQ(e.at("H4").v[1], 0.444);
+  EXPECT_DOUBLE_EQ(e.at("H4").t[1], 0.001007);
+}
+
+TEST(Experiment, WrongColumnCountNamesLine) {
+  TempDir d;
+  write_file(d / "exp.dat", "header\n0 1 2 3 4 5 6 7 8 9 10 11 12\n0.001 1 2 3\n");
+  try {
+    read_experiment(d / "exp.dat");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+}

@@ -1,0 +1,132 @@
+// Surface distances between analytic surfaces, and depth maps.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <vtkCell.h>
+#include <vtkCellArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+
+#include "depth_map.hpp"
+#include "surface_distance.hpp"
+#include "test_fixtures.hpp"
+
+using namespace overmps::compare;
+using namespace overmps::compare::testing;
+
+TEST(SurfaceDistance, ParallelPlanesPointOneApart) {
+  TempDir d;
+  write_plane(d / "plane.vtk", 0.5, 0.0, 3.22, 0.0, 1.0, 40);
+  auto pd = read_surface(d / "plane.vtk");
+  SurfaceDistance sd(pd);
+  std::vector<double> dist;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 10; ++j) dist.push_back(sd.distance({0.05 + 0.1 * i, 0.05 + 0.1 * j, 0.6}));
+  auto st = distance_stats(dist);
+  EXPECT_EQ(st.count, 300u);
+  EXPECT_NEAR(st.mean, 0.1, 1e-9);
+  EXPECT_NEAR(st.p95, 0.1, 1e-9);
+  EXPECT_NEAR(st.max, 0.1, 1e-9);
+}
+
+TEST(SurfaceDistance, ConcentricSpheresVtp) {
+  TempDir d;
+  write_sphere(d / "s.vtp", {1, 0.5, 0.5}, 0.3, 48);
+  SurfaceDistance sd(read_surface(d / "s.vtp"));
+  std::vector<double> dist;
+  const double pi = std::acos(-1.0);
+  for (int k = 1; k < 12; ++k)
+    for (int m = 0; m < 24; ++m) {
+      double th = pi * (k + 0.37) / 12.5, ph = 2 * pi * (m + 0.21) / 24;
+      double r = 0.4;
+      dist.push_back(sd.distance({1 + r * std::sin(th) * std::cos(ph), 0.5 + r * std::sin(th) * std::sin(ph),
+                                  0.5 + r * std::cos(th)}));
+    }
+  auto st = distance_stats(dist);
+  // the polygonal sphere lies inside the true one by at most r (1 - cos(pi/48)) ~ 6.4e-4
+  EXPECT_NEAR(st.mean, 0.1, 1e-3);
+  EXPECT_NEAR(st.max, 0.1, 1e-3);
+  EXPECT_GE(st.max, st.p95);
+}
+
+TEST(SurfaceDistance, PercentileInterpolates) {
+  std::vector<double> d;
+  for (int i = 0; i <= 100; ++i) d.push_back(i);  // 0..100
+  auto st = distance_stats(d);
+  EXPECT_DOUBLE_EQ(st.p95, 95.0);
+  EXPECT_DOUBLE_EQ(st.mean, 50.0);
+  EXPECT_DOUBLE_EQ(st.max, 100.0);
+  EXPECT_EQ(distance_stats({}).count, 0u);
+}
+
+TEST(DepthMap, ParticlesGiveVolumePerArea) {
+  DepthGrid g;
+  g.x0 = 0; g.x1 = 1; g.y0 = 0; g.y1 = 1; g.cell = 0.5;
+  // a block of particles at spacing 0.05 filling x,y in [0,0.5], z in [0,0.2]: h = 0.2
+  std::vector<Vec3> pos;
+  std::vector<double> vol;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 4; ++k) {
+        pos.push_back({0.025 + 0.05 * i, 0.025 + 0.05 * j, 0.025 + 0.05 * k});
+        vol.push_back(0.05 * 0.05 * 0.05);
+      }
+  auto m = depth_from_particles(g, pos, vol);
+  ASSERT_EQ(g.nx(), 2);
+  EXPECT_NEAR(m.at(0, 0), 0.2, 1e-12);
+  EXPECT_NEAR(m.at(1, 0), 0.0, 1e-12);
+  EXPECT_NEAR(volume(m), 0.05, 1e-12);
+}
+
+TEST(DepthMap, SurfaceDepthPlaneObstacleAndDifference) {
+  TempDir d;
+  write_plane(d / "p.vtp", 0.3, -0.1, 3.4, -0.1, 1.1, 35);
+  auto pd = read_surface(d / "p.vtp");
+  DepthGrid g;  // tank footprint, 0.04 cells (last column partial)
+  Box box{{0.6635, 0.295, 0}, {0.8245, 0.698, 0.161}};
+  auto m = depth_from_surface(g, pd, {box});
+  EXPECT_EQ(g.nx(), 81);
+  // (VTK stores the points as float: 1e-6 tolerance)
+  EXPECT_NEAR(m.at(0, 0), 0.3, 1e-6);   // one crossing: wet from the floor
+  EXPECT_NEAR(m.at(80, 24), 0.3, 1e-6);
+  int i = static_cast<int>(0.74 / 0.04), j = static_cast<int>(0.5 / 0.04);
+  EXPECT_NEAR(m.at(i, j), 0.3 - 0.161, 1e-6);  // over the box: from its top
+  // legacy .vtk plane at 0.5 against a flat map of 0.45: mean |difference| = 0.05
+  write_plane(d / "q.vtk", 0.5, -0.1, 3.4, -0.1, 1.1, 17);
+  auto a = depth_from_surface(g, read_surface(d / "q.vtk"), {});
+  EXPECT_NEAR(a.at(40, 12), 0.5, 1e-6);
+  DepthMap flat = a;
+  for (auto& h : flat.h) h = 0.45;
+  auto diff = difference(a, flat);
+  auto ds = diff_stats(diff);
+  EXPECT_NEAR(ds.mean_abs, 0.05, 1e-6);
+  EXPECT_EQ(ds.cells, 81u * 25u);
+}
+
+TEST(DepthMap, TwoLayersAreOneWetLayer) {
+  TempDir d;
+  // one polydata holding two planes z = 0.3 and z = 0.5: two crossings, the floor is dry,
+  // the wet layer is [0.3, 0.5]
+  write_plane(d / "a.vtk", 0.3, 0, 1, 0, 1, 4);
+  write_plane(d / "b.vtk", 0.5, 0, 1, 0, 1, 4);
+  auto pa = read_surface(d / "a.vtk"), pb = read_surface(d / "b.vtk");
+  vtkNew<vtkPolyData> both;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> cells;
+  for (vtkPolyData* p : {pa.Get(), pb.Get()}) {
+    vtkIdType off = pts->GetNumberOfPoints();
+    for (vtkIdType k = 0; k < p->GetNumberOfPoints(); ++k) pts->InsertNextPoint(p->GetPoint(k));
+    for (vtkIdType c = 0; c < p->GetNumberOfCells(); ++c) {
+      auto* cell = p->GetCell(c);
+      vtkIdType ids[3] = {cell->GetPointId(0) + off, cell->GetPointId(1) + off, cell->GetPointId(2) + off};
+      cells->InsertNextCell(3, ids);
+    }
+  }
+  both->SetPoints(pts);
+  both->SetPolys(cells);
+  DepthGrid g;
+  g.x1 = 1; g.y1 = 1; g.cell = 0.25;
+  auto m = depth_from_surface(g, both, {});
+  EXPECT_NEAR(m.at(1, 2), 0.2, 1e-6);
+}
