@@ -1,5 +1,7 @@
 #include "gnuplot_plotter.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -53,7 +55,7 @@ std::string GnuplotPlotter::time_history(
     const std::vector<std::pair<std::string, const TimeSeries*>>& series,
     std::optional<std::pair<double, double>> xrange) {
   std::ofstream gp(dir_ / (name + ".gp"));
-  gp << "set terminal " << terminal() << "\nset output " << quote(name + ".png") << "\n";
+  gp << "set terminal " << terminal() << "\nset termoption noenhanced\nset output " << quote(name + ".png") << "\n";
   gp << "set title " << quote(title) << " noenhanced\nset xlabel 't [s]'\nset ylabel "
      << quote(ylabel) << "\nset grid\nset key outside right top noenhanced\n";
   if (xrange) gp << "set xrange [" << xrange->first << ":" << xrange->second << "]\n";
@@ -89,7 +91,7 @@ std::string GnuplotPlotter::depth_map(const std::string& name, const std::string
   if (amax <= 0) amax = 1e-3;
   std::ofstream gp(dir_ / (name + ".gp"));
   gp << "set terminal " << (terminal().rfind("pngcairo", 0) == 0 ? "pngcairo size 1100,450 font 'Sans,10'" : "png size 1100,450")
-     << "\nset output " << quote(name + ".png") << "\n";
+     << "\nset termoption noenhanced\nset output " << quote(name + ".png") << "\n";
   gp << "set title " << quote(title) << " noenhanced\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
   gp << "set size ratio -1\nset xrange [" << m.grid.x0 << ":" << m.grid.x1 << "]\nset yrange ["
      << m.grid.y0 << ":" << m.grid.y1 << "]\nset cblabel 'h [m]'\n";
@@ -110,7 +112,7 @@ std::string GnuplotPlotter::scatter(const std::string& name, const std::string& 
   d << "# x y label\n";
   for (const auto& p : pts) d << p.x << " " << p.y << " " << quote(p.label) << "\n";
   std::ofstream gp(dir_ / (name + ".gp"));
-  gp << "set terminal " << terminal() << "\nset output " << quote(name + ".png") << "\n";
+  gp << "set terminal " << terminal() << "\nset termoption noenhanced\nset output " << quote(name + ".png") << "\n";
   gp << "set title " << quote(title) << " noenhanced\nset xlabel " << quote(xlabel)
      << "\nset ylabel " << quote(ylabel) << "\nset grid\nset offsets graph 0.1, graph 0.25, graph 0.1, graph 0.1\n";
   if (logx) gp << "set logscale x\n";

@@ -81,9 +81,11 @@ void height_table(std::ostream& o, const json& m, const std::string& h) {
   }
 }
 
-void images(std::ostream& o, const std::vector<PlotRef>& plots, const std::string& section) {
+void images(std::ostream& o, const std::vector<PlotRef>& plots, const std::string& section,
+            const std::string& prefix = "") {
   for (const auto& p : plots)
-    if (p.section == section) o << "\n![" << p.title << "](" << p.file << ")\n";
+    if (p.section == section && p.title.rfind(prefix, 0) == 0)
+      o << "\n![" << p.title << "](" << p.file << ")\n";
 }
 
 }  // namespace
@@ -136,14 +138,22 @@ void write_report(const std::filesystem::path& file, const json& m, const std::v
   o << "\n## Pressure\n";
   auto pn = probe_names(m, 'P');
   if (pn.count("P1")) pressure_table(o, m, "P1");
-  images(o, plots, "pressure");
-  for (const auto& p : pn) if (p != "P1") pressure_table(o, m, p);
+  images(o, plots, "pressure", "P1 ");
+  for (const auto& p : pn)
+    if (p != "P1") {
+      pressure_table(o, m, p);
+      images(o, plots, "pressure", p + " ");
+    }
 
   o << "\n## Water height\n";
   auto hn = probe_names(m, 'H');
   if (hn.count("H2")) height_table(o, m, "H2");
-  images(o, plots, "height");
-  for (const auto& h : hn) if (h != "H2") height_table(o, m, h);
+  images(o, plots, "height", "H2 ");
+  for (const auto& h : hn)
+    if (h != "H2") {
+      height_table(o, m, h);
+      images(o, plots, "height", h + " ");
+    }
 
   o << "\n## Free surface\n\nDistance from the MPS free-surface particles (fluid, `free_surface == 1`; fine level inside "
        "the overlap region) of the frame nearest each time to the VOF alpha = 0.5 isosurface; depth maps h(x, y) "
