@@ -270,15 +270,14 @@ void Comparison::surface_metrics(MpsRun& run, json& out) {
       j["depth"] = {{"note", "scene.resolution.spacing missing in run.json"}};
     } else {
       std::vector<Vec3> pos;
-      std::vector<double> vol;
+      std::vector<double> spc;
       double sc = *run.info.spacing, sf = run.info.overlap_spacing.value_or(sc);
       for (std::size_t i = 0; i < f.size(); ++i)
         if (mask[i]) {
           pos.push_back(f.position[i]);
-          double s = f.level[i] == 1 ? sf : sc;
-          vol.push_back(s * s * s);
+          spc.push_back(f.level[i] == 1 ? sf : sc);
         }
-      DepthSet d{time_key(t), run.label, depth_from_particles(g, pos, vol),
+      DepthSet d{time_key(t), run.label, depth_from_particles(g, pos, spc),
                  depth_from_surface(g, c.pd, run.info.obstacles), {}};
       d.diff = difference(d.mps, d.vof);
       auto ds = diff_stats(d.diff);

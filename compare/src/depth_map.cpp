@@ -9,28 +9,37 @@
 
 namespace overmps::compare {
 
-int DepthGrid::nx() const { return std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell - 1e-9))); }
-int DepthGrid::ny() const { return std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell - 1e-9))); }
-double DepthGrid::area(int i, int j) const {
-  double w = std::min(x1, x0 + (i + 1) * cell) - (x0 + i * cell);
-  double h = std::min(y1, y0 + (j + 1) * cell) - (y0 + j * cell);
-  return w * h;
-}
-double DepthGrid::xc(int i) const { return 0.5 * (x0 + i * cell + std::min(x1, x0 + (i + 1) * cell)); }
-double DepthGrid::yc(int j) const { return 0.5 * (y0 + j * cell + std::min(y1, y0 + (j + 1) * cell)); }
+int DepthGrid::nx() const { return std::max(1, static_cast<int>(std::lround((x1 - x0) / cell))); }
+int DepthGrid::ny() const { return std::max(1, static_cast<int>(std::lround((y1 - y0) / cell))); }
 
 DepthMap depth_from_particles(const DepthGrid& g, const std::vector<Vec3>& pos,
-                              const std::vector<double>& volume) {
-  DepthMap m{g, std::vector<double>(static_cast<std::size_t>(g.nx() * g.ny()), 0.0)};
+                              const std::vector<double>& spacing) {
+  const int nx = g.nx(), ny = g.ny();
+  DepthMap m{g, std::vector<double>(static_cast<std::size_t>(nx * ny), 0.0)};
   for (std::size_t k = 0; k < pos.size(); ++k) {
-    double x = pos[k][0], y = pos[k][1];
-    if (x < g.x0 || x > g.x1 || y < g.y0 || y > g.y1) continue;
-    int i = std::min(g.nx() - 1, static_cast<int>((x - g.x0) / g.cell));
-    int j = std::min(g.ny() - 1, static_cast<int>((y - g.y0) / g.cell));
-    m.at(i, j) += volume[k];
+    double s = spacing[k], h = 0.5 * s;
+    double xa = std::max(g.x0, pos[k][0] - h), xb = std::min(g.x1, pos[k][0] + h);
+    double ya = std::max(g.y0, pos[k][1] - h), yb = std::min(g.y1, pos[k][1] + h);
+    if (xa >= xb || ya >= yb) continue;
+    const double dx = g.dx(), dy = g.dy();
+    int i0 = std::max(0, static_cast<int>((xa - g.x0) / dx));
+    int i1 = std::min(nx - 1, static_cast<int>((xb - g.x0) / dx));
+    int j0 = std::max(0, static_cast<int>((ya - g.y0) / dy));
+    int j1 = std::min(ny - 1, static_cast<int>((yb - g.y0) / dy));
+    for (int i = i0; i <= i1; ++i) {
+      double cx0 = g.x0 + i * dx, cx1 = cx0 + dx;
+      double wx = std::min(xb, cx1) - std::max(xa, cx0);
+      if (wx <= 0) continue;
+      for (int j = j0; j <= j1; ++j) {
+        double cy0 = g.y0 + j * dy, cy1 = cy0 + dy;
+        double wy = std::min(yb, cy1) - std::max(ya, cy0);
+        if (wy <= 0) continue;
+        m.at(i, j) += s * wx * wy;  // s^3 * (wx wy / s^2)
+      }
+    }
   }
-  for (int j = 0; j < g.ny(); ++j)
-    for (int i = 0; i < g.nx(); ++i) m.at(i, j) /= g.area(i, j);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) m.at(i, j) /= g.area(i, j);
   return m;
 }
 
@@ -39,16 +48,8 @@ DepthMap depth_from_surface(const DepthGrid& g, vtkPolyData* surface,
   const int nx = g.nx(), ny = g.ny();
   // The sample lines: sub x sub per cell, at sub-cell centres, nudged off the lattice.
   const int lx = nx * sub, ly = ny * sub;
-  auto line_x = [&](int a) {
-    int i = a / sub;
-    double x0 = g.x0 + i * g.cell, x1 = std::min(g.x1, x0 + g.cell);
-    return x0 + (a % sub + 0.5) * (x1 - x0) / sub + 1.234567e-7;
-  };
-  auto line_y = [&](int b) {
-    int j = b / sub;
-    double y0 = g.y0 + j * g.cell, y1 = std::min(g.y1, y0 + g.cell);
-    return y0 + (b % sub + 0.5) * (y1 - y0) / sub + 2.345678e-7;
-  };
+  auto line_x = [&](int a) { return g.x0 + (a + 0.5) * g.dx() / sub + 1.234567e-7; };
+  auto line_y = [&](int b) { return g.y0 + (b + 0.5) * g.dy() / sub + 2.345678e-7; };
   std::vector<double> lxs(lx), lys(ly);
   for (int a = 0; a < lx; ++a) lxs[a] = line_x(a);
   for (int b = 0; b < ly; ++b) lys[b] = line_y(b);

@@ -9,14 +9,18 @@
 
 namespace overmps::compare {
 
+/// Cells tile [x0, x1] x [y0, y1] exactly: nx = round((x1 - x0) / cell) columns of width
+/// dx = (x1 - x0) / nx (so about `cell`; 3.22 m at 0.04 gives 81 columns of 0.03975 m), and
+/// likewise in y. No partial cells at the walls.
 struct DepthGrid {
   double x0 = 0, y0 = 0, x1 = 3.22, y1 = 1.0, cell = 0.04;
   int nx() const;
   int ny() const;
-  /// Area of cell (i, j) inside [x0, x1] x [y0, y1] (the last row/column may be partial).
-  double area(int i, int j) const;
-  double xc(int i) const;  ///< centre of column i (of the clipped cell)
-  double yc(int j) const;
+  double dx() const { return (x1 - x0) / nx(); }
+  double dy() const { return (y1 - y0) / ny(); }
+  double area(int i, int j) const { return dx() * dy(); }
+  double xc(int i) const { return x0 + (i + 0.5) * dx(); }
+  double yc(int j) const { return y0 + (j + 0.5) * dy(); }
 };
 
 struct DepthMap {
@@ -26,11 +30,13 @@ struct DepthMap {
   double at(int i, int j) const { return h[static_cast<std::size_t>(i + grid.nx() * j)]; }
 };
 
-/// Particle depth: h(cell) = sum over the particles in the column of volume_p / area(cell),
-/// with volume_p = spacing_p^3 (the particle's level spacing). Particles outside the grid are
-/// ignored.
+/// Particle depth: each particle stands for a cube of edge s_p (its level's spacing) and puts
+/// its volume s_p^3 onto the cells its square footprint [x +- s_p/2] x [y +- s_p/2] overlaps,
+/// in proportion to the overlap area: h(cell) = sum_p s_p^3 * A(footprint_p and cell) / s_p^2
+/// / area(cell). (Area weighting avoids the aliasing of plain counting when the cell is close
+/// to the spacing.) Footprint parts outside the grid are dropped.
 DepthMap depth_from_particles(const DepthGrid& g, const std::vector<Vec3>& pos,
-                              const std::vector<double>& volume);
+                              const std::vector<double>& spacing);
 
 /// Isosurface depth: per cell, `sub` x `sub` vertical lines; along each, the crossings z_1 <
 /// ... < z_m with the (triangulated) surface split the line into wet and dry parts, the top

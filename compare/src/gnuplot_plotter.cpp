@@ -84,7 +84,7 @@ std::string GnuplotPlotter::depth_map(const std::string& name, const std::string
     for (int j = 0; j < m.grid.ny(); ++j) {
       double v = m.at(i, j);
       if (std::isfinite(v)) amax = std::max(amax, std::abs(v));
-      d << m.grid.x0 + (i + 0.5) * m.grid.cell << " " << m.grid.y0 + (j + 0.5) * m.grid.cell << " " << v << "\n";
+      d << m.grid.xc(i) << " " << m.grid.yc(j) << " " << v << "\n";
     }
     d << "\n";
   }

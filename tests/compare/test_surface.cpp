@@ -65,18 +65,47 @@ TEST(DepthMap, ParticlesGiveVolumePerArea) {
   g.x0 = 0; g.x1 = 1; g.y0 = 0; g.y1 = 1; g.cell = 0.5;
   // a block of particles at spacing 0.05 filling x,y in [0,0.5], z in [0,0.2]: h = 0.2
   std::vector<Vec3> pos;
-  std::vector<double> vol;
+  std::vector<double> spc;
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 10; ++j)
       for (int k = 0; k < 4; ++k) {
         pos.push_back({0.025 + 0.05 * i, 0.025 + 0.05 * j, 0.025 + 0.05 * k});
-        vol.push_back(0.05 * 0.05 * 0.05);
+        spc.push_back(0.05);
       }
-  auto m = depth_from_particles(g, pos, vol);
+  auto m = depth_from_particles(g, pos, spc);
   ASSERT_EQ(g.nx(), 2);
   EXPECT_NEAR(m.at(0, 0), 0.2, 1e-12);
   EXPECT_NEAR(m.at(1, 0), 0.0, 1e-12);
   EXPECT_NEAR(volume(m), 0.05, 1e-12);
+}
+
+TEST(DepthMap, ParticleFootprintIsSharedByArea) {
+  // one particle of spacing 0.1 centred on the corner of four 0.1 cells: a quarter each
+  DepthGrid g;
+  g.x0 = 0; g.x1 = 0.4; g.y0 = 0; g.y1 = 0.4; g.cell = 0.1;
+  auto m = depth_from_particles(g, {{0.2, 0.2, 0.05}}, {0.1});
+  const double q = 0.1 * 0.1 * 0.1 / 4 / (0.1 * 0.1);
+  EXPECT_NEAR(m.at(1, 1), q, 1e-12);
+  EXPECT_NEAR(m.at(2, 2), q, 1e-12);
+  EXPECT_NEAR(m.at(0, 0), 0.0, 1e-12);
+  // a lattice of spacing 0.04 filling the tank footprint [0, 3.2] x [0, 1] one layer deep,
+  // on the tank grid (81 x 25 cells of 0.03975 x 0.04): depth 0.04 except the last column,
+  // which [3.2, 3.22] leaves partly empty
+  DepthGrid t;
+  EXPECT_EQ(t.nx(), 81);
+  EXPECT_NEAR(t.dx(), 3.22 / 81, 1e-15);
+  std::vector<Vec3> pos;
+  std::vector<double> spc;
+  for (int i = 0; i < 80; ++i)
+    for (int j = 0; j < 25; ++j) {
+      pos.push_back({0.02 + 0.04 * i, 0.02 + 0.04 * j, 0.02});
+      spc.push_back(0.04);
+    }
+  auto u = depth_from_particles(t, pos, spc);
+  EXPECT_NEAR(u.at(0, 0), 0.04, 1e-12);
+  EXPECT_NEAR(u.at(40, 10), 0.04, 1e-12);
+  EXPECT_NEAR(u.at(80, 3), 0.04 * (3.2 - 80 * t.dx()) / t.dx(), 1e-12);
+  EXPECT_NEAR(volume(u), 3.2 * 1.0 * 0.04, 1e-12);
 }
 
 TEST(DepthMap, SurfaceDepthPlaneObstacleAndDifference) {
@@ -90,7 +119,7 @@ TEST(DepthMap, SurfaceDepthPlaneObstacleAndDifference) {
   // (VTK stores the points as float: 1e-6 tolerance)
   EXPECT_NEAR(m.at(0, 0), 0.3, 1e-6);   // one crossing: wet from the floor
   EXPECT_NEAR(m.at(80, 24), 0.3, 1e-6);
-  int i = static_cast<int>(0.74 / 0.04), j = static_cast<int>(0.5 / 0.04);
+  int i = static_cast<int>(0.74 / g.dx()), j = static_cast<int>(0.5 / g.dy());
   EXPECT_NEAR(m.at(i, j), 0.3 - 0.161, 1e-6);  // over the box: from its top
   // legacy .vtk plane at 0.5 against a flat map of 0.45: mean |difference| = 0.05
   write_plane(d / "q.vtk", 0.5, -0.1, 3.4, -0.1, 1.1, 17);
