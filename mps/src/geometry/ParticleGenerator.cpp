@@ -1,0 +1,103 @@
+#include "geometry/ParticleGenerator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace overmps {
+
+bool inFluidDomain(const GeometrySpec& spec, const Vec3& x) {
+  const double eps = 1e-9 * spec.spacing;
+  for (int a = 0; a < 3; ++a)
+    if (!(x[a] > spec.tank.min[a] + eps && x[a] < spec.tank.max[a] - eps)) return false;
+  for (const auto& o : spec.obstacles)
+    if (o.containsOpen(x)) return false;
+  return true;
+}
+
+Particles generateParticles(const GeometrySpec& spec) {
+  const double h = spec.spacing;
+  const int L = spec.wall_layers;
+  std::array<int, 3> cnt{};
+  for (int a = 0; a < 3; ++a) cnt[a] = int(std::ceil((spec.tank.max[a] - spec.tank.min[a]) / h - 1e-9)) + 2 * L;
+  const std::size_t total = std::size_t(cnt[0]) * cnt[1] * cnt[2];
+  auto index = [&](int i, int j, int k) { return (std::size_t(k) * cnt[1] + j) * cnt[0] + i; };
+  auto point = [&](int i, int j, int k) {
+    return Vec3(spec.tank.min.x() + (i - L + 0.5) * h, spec.tank.min.y() + (j - L + 0.5) * h,
+                spec.tank.min.z() + (k - L + 0.5) * h);
+  };
+  constexpr std::uint8_t kFar = std::numeric_limits<std::uint8_t>::max();
+  std::vector<std::uint8_t> dist(total, kFar);
+  for (int k = 0; k < cnt[2]; ++k)
+    for (int j = 0; j < cnt[1]; ++j)
+      for (int i = 0; i < cnt[0]; ++i)
+        if (inFluidDomain(spec, point(i, j, k))) dist[index(i, j, k)] = 0;
+  // Chebyshev dilation, one layer at a time.
+  for (int layer = 1; layer <= L; ++layer) {
+    for (int k = 0; k < cnt[2]; ++k)
+      for (int j = 0; j < cnt[1]; ++j)
+        for (int i = 0; i < cnt[0]; ++i) {
+          auto& d = dist[index(i, j, k)];
+          if (d != kFar) continue;
+          if (spec.open_top && point(i, j, k).z() >= spec.tank.max.z() - 1e-9 * h) continue;
+          bool touch = false;
+          for (int dk = -1; dk <= 1 && !touch; ++dk)
+            for (int dj = -1; dj <= 1 && !touch; ++dj)
+              for (int di = -1; di <= 1 && !touch; ++di) {
+                int a = i + di, b = j + dj, c = k + dk;
+                if (a < 0 || b < 0 || c < 0 || a >= cnt[0] || b >= cnt[1] || c >= cnt[2]) continue;
+                touch = dist[index(a, b, c)] == layer - 1;
+              }
+          if (touch) d = std::uint8_t(layer);
+        }
+  }
+  auto inFluidBlock = [&](const Vec3& x) {
+    const double eps = 1e-9 * h;
+    return std::any_of(spec.fluid.begin(), spec.fluid.end(), [&](const Box& b) {
+      return (x.array() >= b.min.array() - eps).all() && (x.array() < b.max.array() - eps).all();
+    });
+  };
+  auto clipped = [&](const Vec3& x) { return spec.clip && !spec.clip->contains(x); };
+
+  Particles out;
+  std::vector<std::int32_t> particleAt(total, -1);
+  for (int k = 0; k < cnt[2]; ++k)
+    for (int j = 0; j < cnt[1]; ++j)
+      for (int i = 0; i < cnt[0]; ++i) {
+        const auto id = index(i, j, k);
+        const Vec3 x = point(i, j, k);
+        if (dist[id] == kFar || clipped(x)) continue;
+        if (dist[id] == 0) {
+          if (!inFluidBlock(x)) continue;
+          out.add(x, Kind::Fluid);
+        } else {
+          out.add(x, dist[id] == 1 ? Kind::Wall : Kind::Dummy);
+        }
+        particleAt[id] = std::int32_t(out.size() - 1);
+      }
+  // Each dummy takes the pressure of its nearest wall particle.
+  for (int k = 0; k < cnt[2]; ++k)
+    for (int j = 0; j < cnt[1]; ++j)
+      for (int i = 0; i < cnt[0]; ++i) {
+        const auto id = index(i, j, k);
+        if (particleAt[id] < 0 || dist[id] < 2 || dist[id] == kFar) continue;
+        double best = std::numeric_limits<double>::max();
+        std::int32_t ref = -1;
+        for (int dk = -L; dk <= L; ++dk)
+          for (int dj = -L; dj <= L; ++dj)
+            for (int di = -L; di <= L; ++di) {
+              int a = i + di, b = j + dj, c = k + dk;
+              if (a < 0 || b < 0 || c < 0 || a >= cnt[0] || b >= cnt[1] || c >= cnt[2]) continue;
+              const auto q = index(a, b, c);
+              if (dist[q] != 1 || particleAt[q] < 0) continue;
+              double d2 = double(di * di + dj * dj + dk * dk);
+              if (d2 < best) best = d2, ref = particleAt[q];
+            }
+        out.wall_ref[particleAt[id]] = ref;
+      }
+  return out;
+}
+
+}  // namespace overmps

@@ -1,0 +1,245 @@
+#include "level/Level.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "operators/Operators.hpp"
+
+namespace overmps {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
+
+Level::Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics,
+             const Box& bounds, std::unique_ptr<PressureSolver> pressure,
+             std::unique_ptr<SurfaceDetector> surface)
+    : parts_(std::move(particles)),
+      c_(LevelConstants::make(spacing, numerics.re_number_density, numerics.re_laplacian)),
+      phys_(physics),
+      num_(numerics),
+      // A small skin: the lists built at r* also serve the next step's viscous term.
+      cells_(bounds, std::max(c_.w_n.re, c_.w_lap.re) * 1.05),
+      pressure_(std::move(pressure)),
+      surface_(std::move(surface)) {}
+
+void Level::prepare() {
+  rebuildNeighbors();
+  densityAndSurface();
+}
+
+void Level::rebuildNeighbors() {
+  const std::size_t n = parts_.size();
+  cells_.bin(parts_.pos);
+  // Fluid rows first; then the rows of the wall particles within reach of some fluid particle.
+  // Dry walls and all dummies get no row: nothing of theirs enters the step.
+  need_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) need_[i] = parts_.kind[i] == Kind::Fluid;
+  cells_.build(parts_.pos, need_, nl_);
+  std::vector<std::uint8_t> wallNeed(n, 0);
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i)
+    if (need_[i])
+      for (auto j : nl_.of(i))
+        if (parts_.kind[j] == Kind::Wall && !wallNeed[j]) wallNeed[j] = 1, any = true;
+  if (any) {
+    for (std::size_t i = 0; i < n; ++i) need_[i] |= wallNeed[i];
+    cells_.build(parts_.pos, need_, nl_);
+  }
+}
+
+StepStats Level::step(double dt) {
+  StepStats st;
+  auto t0 = Clock::now();
+  explicitStep(dt);
+  times_.explicit_s += since(t0);
+
+  t0 = Clock::now();
+  if (num_.sort_interval > 0 && steps_ % num_.sort_interval == 0) {
+    cells_.bin(parts_.pos);
+    parts_.permute(cells_.sortedIndices());
+  }
+  rebuildNeighbors();
+  times_.neighbors_s += since(t0);
+  if (hooks_) hooks_->afterNeighbors(*this, dt);
+
+  t0 = Clock::now();
+  st.collisions = collide(dt);
+  densityAndSurface();
+  times_.density_surface_s += since(t0);
+
+  st.ppe = solvePressure(dt);
+  times_.ppe_assembly_s += st.ppe.assembly_s;
+  times_.ppe_solve_s += st.ppe.solve_s;
+
+  t0 = Clock::now();
+  correct(dt);
+  times_.correction_s += since(t0);
+  if (hooks_) hooks_->afterStep(*this, dt);
+  ++steps_;
+  return st;
+}
+
+void Level::explicitStep(double dt) {
+  const std::size_t n = parts_.size();
+  dv_.assign(n, Vec3::Zero());
+  const bool viscous = phys_.viscosity > 0 && nl_.start.size() == n + 1;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (parts_.kind[i] != Kind::Fluid) continue;
+    Vec3 a = phys_.gravity;
+    if (viscous) a += phys_.viscosity * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
+    dv_[i] = dt * a;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (parts_.kind[i] != Kind::Fluid) continue;
+    parts_.vel[i] += dv_[i];
+    parts_.pos[i] += dt * parts_.vel[i];
+  }
+}
+
+/// Collision model for pairs closer than collision_distance * l0 (Lee et al. 2011): the
+/// approaching part of the relative normal velocity is removed with restitution e, split
+/// equally between two fluid particles, taken whole by a fluid particle hitting a wall.
+/// Uses the velocities from before any correction of this pass, so the result does not depend
+/// on the order of particles or threads.
+int Level::collide(double dt) {
+  const double dc = num_.collision_distance * c_.l0;
+  if (dc <= 0) return 0;
+  const double dc2 = dc * dc, e = num_.restitution;
+  const std::size_t n = parts_.size();
+  dv_.assign(n, Vec3::Zero());
+  int count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (parts_.kind[i] != Kind::Fluid) continue;
+    Vec3 du = Vec3::Zero();
+    for (auto j : nl_.of(i)) {
+      const Vec3 r = parts_.pos[j] - parts_.pos[i];
+      const double r2 = r.squaredNorm();
+      if (r2 >= dc2 || r2 <= 0) continue;
+      const Vec3 nrm = r / std::sqrt(r2);
+      const double vn = (parts_.vel[i] - parts_.vel[j]).dot(nrm);
+      if (vn <= 0) continue;
+      const double share = parts_.kind[j] == Kind::Fluid ? 0.5 : 1.0;
+      du -= share * (1.0 + e) * vn * nrm;
+      ++count;
+    }
+    dv_[i] = du;
+  }
+  if (count > 0) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      parts_.vel[i] += dv_[i];
+      parts_.pos[i] += dt * dv_[i];
+    }
+  }
+  return count;
+}
+
+void Level::densityAndSurface() {
+  const std::size_t n = parts_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    parts_.n[i] = need_[i] ? ops::numberDensity(parts_.pos, nl_, c_.w_n, i) : 0.0;
+  std::fill(parts_.surface.begin(), parts_.surface.end(), std::uint8_t(0));
+  surface_->detect(parts_, nl_, c_, need_);
+}
+
+PpeStats Level::solvePressure(double dt) {
+  const std::size_t n = parts_.size();
+  unknown_.assign(n, 0);
+  div_.assign(n, 0.0);
+  const bool virtualSurface = num_.surface_pressure == "virtual";
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!need_[i]) continue;
+    if (parts_.surface[i] && !(virtualSurface && parts_.kind[i] == Kind::Fluid)) continue;
+    unknown_[i] = 1;
+    div_[i] = ops::divergence(parts_.pos, parts_.vel, nl_, c_, i);
+  }
+  PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, div_};
+  bool withVirtual = false;
+  if (virtualSurface) {
+    // The part of a fluid particle's neighbourhood that is missing (air) is a virtual
+    // neighbour at p = 0: weight n0_lap - sum_j W_lap over the particles it has.
+    vweight_.assign(n, 0.0);
+    vpressure_.assign(n, 0.0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!unknown_[i] || parts_.kind[i] != Kind::Fluid) continue;
+      double nl = 0;
+      for (auto j : nl_.of(i)) nl += c_.w_lap((parts_.pos[j] - parts_.pos[i]).norm());
+      vweight_[i] = std::max(0.0, c_.n0_lap - nl);
+    }
+    withVirtual = true;
+  }
+  if (hooks_ && hooks_->ppeCorrection(*this, vweight_, vpressure_)) withVirtual = true;
+  if (withVirtual) {
+    pb.virtual_weight = &vweight_;
+    pb.virtual_pressure = &vpressure_;
+  }
+  PpeStats st = pressure_->solve(pb, parts_.p);
+  const bool clamp = num_.clamp_negative_pressure;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!unknown_[i]) parts_.p[i] = 0.0;
+    else if (clamp && parts_.p[i] < 0) parts_.p[i] = 0.0;
+  }
+  // A dummy particle takes the pressure of its wall particle, extrapolated hydrostatically:
+  // p_d = p_w + rho g.(r_d - r_w) when the wall is wet. Without the hydrostatic part the
+  // bottom fluid layer, which sees the first dummy layer, lacks support and sinks to the floor.
+  const Vec3 rg = phys_.density * phys_.gravity;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (parts_.kind[i] != Kind::Dummy) continue;
+    const auto w = parts_.wall_ref[i];
+    const double pw = w >= 0 ? parts_.p[w] : 0.0;
+    parts_.p[i] = pw > 0 ? std::max(0.0, pw + rg.dot(parts_.pos[i] - parts_.pos[w])) : 0.0;
+  }
+  return st;
+}
+
+void Level::correct(double dt) {
+  const std::size_t n = parts_.size();
+  const bool withRef = hooks_ && hooks_->gradientReference(*this, pself_);
+  const double k = dt / phys_.density;
+  const bool minimumGradient = num_.gradient == "minimum";
+  const bool differenceGradient = num_.gradient == "difference";
+  const bool correctSurface = num_.surface_gradient_correction;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (parts_.kind[i] != Kind::Fluid) continue;
+    double ps = withRef && !std::isnan(pself_[i]) ? pself_[i] : parts_.p[i];
+    if (differenceGradient) ps = -ps;
+    const Vec3 g = minimumGradient ? ops::gradientMinimum(parts_.pos, parts_.p, ps, nl_, c_, i)
+                                   : ops::gradient(parts_.pos, parts_.p, ps, nl_, c_, i);
+    Vec3 grad = g;
+    // On the free surface (p_i = 0) half the neighbourhood is missing and (5) gives about half
+    // the gradient: the surface layer would sag onto the one below and set the water column
+    // oscillating. The moment matrix restores the full gradient there.
+    if (correctSurface && parts_.surface[i]) {
+      const Eigen::Matrix3d m = ops::momentMatrix(parts_.pos, nl_, c_, i);
+      if (m.determinant() > 0.1) grad = m.inverse() * g;
+    }
+    const Vec3 du = -k * grad;
+    parts_.vel[i] += du;
+    parts_.pos[i] += dt * du;
+  }
+}
+
+double Level::maxFluidSpeed() const {
+  double m = 0;
+  const std::size_t n = parts_.size();
+#pragma omp parallel for schedule(static) reduction(max : m)
+  for (std::size_t i = 0; i < n; ++i)
+    if (parts_.kind[i] == Kind::Fluid) {
+      const double s = parts_.vel[i].squaredNorm();
+      m = std::isnan(s) ? INFINITY : std::max(m, s);
+    }
+  return std::sqrt(m);
+}
+
+}  // namespace overmps

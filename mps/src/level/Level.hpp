@@ -1,0 +1,89 @@
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "level/Particles.hpp"
+#include "level/StepHooks.hpp"
+#include "neighbors/CellList.hpp"
+#include "operators/LevelConstants.hpp"
+#include "pressure/PressureSolver.hpp"
+#include "scene/Scene.hpp"
+#include "surface/SurfaceDetector.hpp"
+
+namespace overmps {
+
+/// Wall-clock seconds spent in each phase of the step, summed over the run.
+struct PhaseTimes {
+  double explicit_s = 0, neighbors_s = 0, density_surface_s = 0, ppe_assembly_s = 0,
+         ppe_solve_s = 0, correction_s = 0;
+};
+
+struct StepStats {
+  PpeStats ppe;
+  int collisions = 0;
+};
+
+/// One resolution's particles and its MPS stepper (semi-implicit, Koshizuka & Oka 1996, with
+/// the models of section 2 of the paper).
+class Level {
+ public:
+  struct Physics {
+    double density, viscosity;
+    Vec3 gravity;
+  };
+  Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics,
+        const Box& bounds, std::unique_ptr<PressureSolver> pressure,
+        std::unique_ptr<SurfaceDetector> surface);
+
+  /// Neighbour lists, number density and surface flags of the initial state.
+  void prepare();
+
+  /// One step of length dt:
+  ///  1. u* = u + dt (nu lap u + g),  r* = r + dt u*           (explicit, eq. (2) without p)
+  ///  2. neighbour lists at r*, collisions of close pairs
+  ///  3. n*, free surface (10)-(11), div u* (6)
+  ///  4. PPE (9) for p^{n+1}
+  ///  5. u = u* - dt/rho <grad p> (5),  r = r* - dt^2/rho <grad p>
+  StepStats step(double dt);
+
+  /// The largest fluid speed.
+  double maxFluidSpeed() const;
+  void setHooks(StepHooks* hooks) { hooks_ = hooks; }
+
+  Particles& particles() { return parts_; }
+  const Particles& particles() const { return parts_; }
+  const NeighborList& neighbors() const { return nl_; }
+  const CellList& cells() const { return cells_; }
+  const LevelConstants& constants() const { return c_; }
+  const PhaseTimes& times() const { return times_; }
+  double spacing() const { return c_.l0; }
+  /// Particles whose neighbourhood was computed this step (fluid, and walls near fluid).
+  const std::vector<std::uint8_t>& active() const { return need_; }
+
+  /// Rebuilds cell bins and neighbour lists at the current positions (after births/removals).
+  void rebuildNeighbors();
+
+ private:
+  void explicitStep(double dt);
+  int collide(double dt);
+  void densityAndSurface();
+  PpeStats solvePressure(double dt);
+  void correct(double dt);
+
+  Particles parts_;
+  LevelConstants c_;
+  Physics phys_;
+  Numerics num_;
+  CellList cells_;
+  NeighborList nl_;
+  std::unique_ptr<PressureSolver> pressure_;
+  std::unique_ptr<SurfaceDetector> surface_;
+  StepHooks* hooks_ = nullptr;
+  std::vector<std::uint8_t> need_, unknown_;
+  std::vector<double> div_, vweight_, vpressure_, pself_;
+  std::vector<Vec3> dv_;
+  long steps_ = 0;
+  PhaseTimes times_;
+};
+
+}  // namespace overmps

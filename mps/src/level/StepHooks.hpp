@@ -1,0 +1,25 @@
+#pragma once
+#include <vector>
+
+namespace overmps {
+
+class Level;
+
+/// What a truncated boundary (a fine level's region, section 3) adds to a level's step.
+/// A uniform level has none.
+class StepHooks {
+ public:
+  virtual ~StepHooks() = default;
+  /// After the neighbour lists are rebuilt at r*, before the PPE: births, removals, flags.
+  virtual void afterNeighbors(Level& level, double dt) {}
+  /// Eq. (16): per particle, virtual-neighbour weight (n0 - n*_i) and its pressure p_cell.
+  /// Returns false when no particle needs the correction.
+  virtual bool ppeCorrection(const Level& level, std::vector<double>& weight,
+                             std::vector<double>& p_cell) { return false; }
+  /// Eq. (18): per particle the pressure that replaces p_i in the gradient (NaN: keep p_i).
+  virtual bool gradientReference(const Level& level, std::vector<double>& p_self) { return false; }
+  /// After the pressure correction moved the particles.
+  virtual void afterStep(Level& level, double dt) {}
+};
+
+}  // namespace overmps

@@ -1,0 +1,90 @@
+#include "neighbors/CellList.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace overmps {
+
+CellList::CellList(const Box& bounds, double cutoff)
+    : origin_(bounds.min), cutoff_(cutoff), cellSize_(cutoff) {
+  for (int a = 0; a < 3; ++a)
+    dims_[a] = std::max(1, int(std::ceil((bounds.max[a] - bounds.min[a]) / cellSize_)));
+}
+
+std::array<int, 3> CellList::cellOf(const Vec3& x) const {
+  std::array<int, 3> c{};
+  for (int a = 0; a < 3; ++a) {
+    const double v = std::floor((x[a] - origin_[a]) / cellSize_);
+    c[a] = std::isfinite(v) ? std::clamp(int(std::clamp(v, -1.0, double(dims_[a]))), 0, dims_[a] - 1) : 0;
+  }
+  return c;
+}
+
+void CellList::bin(const std::vector<Vec3>& pos) {
+  const std::size_t n = pos.size();
+  const std::size_t cells = std::size_t(dims_[0]) * dims_[1] * dims_[2];
+  cellOfParticle_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = cellOf(pos[i]);
+    cellOfParticle_[i] = std::int32_t(linear(c[0], c[1], c[2]));
+  }
+  cellStart_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOfParticle_[i] + 1];
+  for (std::size_t c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
+  sorted_.resize(n);
+  std::vector<std::int32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) sorted_[fill[cellOfParticle_[i]]++] = std::int32_t(i);
+}
+
+void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need,
+                     NeighborList& out) const {
+  const std::size_t n = pos.size();
+  const double rc2 = cutoff_ * cutoff_;
+  out.start.assign(n + 1, 0);
+  auto visit = [&](std::size_t i, auto&& emit) {
+    const auto& xi = pos[i];
+    const auto c = cellOf(xi);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int a = c[0] + dx, b = c[1] + dy, d = c[2] + dz;
+          if (a < 0 || b < 0 || d < 0 || a >= dims_[0] || b >= dims_[1] || d >= dims_[2]) continue;
+          const auto cell = linear(a, b, d);
+          for (auto k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
+            const auto j = sorted_[k];
+            if (std::size_t(j) != i && (pos[j] - xi).squaredNorm() < rc2) emit(j);
+          }
+        }
+  };
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!need[i]) continue;
+    std::int64_t count = 0;
+    visit(i, [&](std::int32_t) { ++count; });
+    out.start[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
+  out.index.resize(std::size_t(out.start[n]));
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!need[i]) continue;
+    auto w = out.start[i];
+    visit(i, [&](std::int32_t j) { out.index[w++] = j; });
+  }
+}
+
+void bruteForceNeighbors(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need,
+                         double cutoff, NeighborList& out) {
+  const std::size_t n = pos.size();
+  out.start.assign(n + 1, 0);
+  out.index.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (need[i])
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i && (pos[j] - pos[i]).squaredNorm() < cutoff * cutoff) out.index.push_back(std::int32_t(j));
+    out.start[i + 1] = std::int64_t(out.index.size());
+  }
+}
+
+}  // namespace overmps

@@ -1,0 +1,36 @@
+#include "operators/LevelConstants.hpp"
+
+#include <cmath>
+
+#include "core/Types.hpp"
+
+namespace overmps {
+
+LevelConstants LevelConstants::make(double l0, double re_n, double re_lap) {
+  LevelConstants c;
+  c.l0 = l0;
+  c.w_n = Kernel{re_n * l0};
+  c.w_lap = Kernel{re_lap * l0};
+  const int m = int(std::ceil(std::max(re_n, re_lap))) + 1;
+  double sumW = 0, sumWr2 = 0;
+  Vec3 f = Vec3::Zero();
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = -m; k <= m; ++k) {
+        if (i == 0 && j == 0 && k == 0) continue;
+        const Vec3 r = Vec3(i, j, k) * l0;
+        const double d = r.norm();
+        c.n0 += c.w_n(d);
+        const double wl = c.w_lap(d);
+        c.n0_lap += wl;
+        sumW += wl;
+        sumWr2 += wl * d * d;
+        // Flat free surface: neighbours only at or below the particle's plane.
+        if (k <= 0) f += r / d * c.w_n(d);
+      }
+  c.lambda = sumWr2 / sumW;
+  c.f0 = (d / c.n0) * f.norm();
+  return c;
+}
+
+}  // namespace overmps

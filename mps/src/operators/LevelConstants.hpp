@@ -1,0 +1,21 @@
+#pragma once
+#include "operators/Kernel.hpp"
+
+namespace overmps {
+
+/// The constants of one resolution level, computed on a full cubic lattice of its spacing.
+struct LevelConstants {
+  static constexpr int d = 3;   ///< space dimensions
+  double l0 = 0;                ///< particle spacing
+  Kernel w_n{0};                ///< kernel for number density, gradient, divergence, surface
+  Kernel w_lap{0};              ///< kernel for the Laplacian
+  double n0 = 0;                ///< initial number density with w_n, eq. (4)-(6)
+  double n0_lap = 0;            ///< initial number density with w_lap, eq. (7)
+  double lambda = 0;            ///< eq. (8) on the lattice
+  double f0 = 0;                ///< |F| of eq. (10) for a particle on a flat free surface
+
+  /// re_n and re_lap in units of l0.
+  static LevelConstants make(double l0, double re_n, double re_lap);
+};
+
+}  // namespace overmps

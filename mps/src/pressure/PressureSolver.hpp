@@ -1,0 +1,43 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "level/Particles.hpp"
+#include "neighbors/NeighborList.hpp"
+#include "operators/LevelConstants.hpp"
+
+namespace overmps {
+
+/// One pressure Poisson problem of a level at the predicted positions r*.
+struct PpeProblem {
+  const Particles& parts;
+  const NeighborList& nl;
+  const LevelConstants& c;
+  double dt;
+  double density;
+  const std::vector<std::uint8_t>& unknown;  ///< 1: p_i is solved for (fluid or wall, inner)
+  const std::vector<double>& divergence;     ///< <div u*>_i by eq. (6)
+  /// Optional, eq. (16): weight c (n0 - n*_i) of a virtual neighbour at pressure p_cell,
+  /// added to the diagonal, and the matching right-hand side c (n0 - n*_i) p_cell.
+  const std::vector<double>* virtual_weight = nullptr;
+  const std::vector<double>* virtual_pressure = nullptr;
+};
+
+struct PpeStats {
+  int rows = 0;
+  int iterations = 0;
+  double residual = 0;
+  bool converged = true;
+  double assembly_s = 0;
+  double solve_s = 0;
+};
+
+/// Strategy for the pressure of a level: given the problem, writes p for the unknowns and
+/// leaves every other particle's p untouched.
+class PressureSolver {
+ public:
+  virtual ~PressureSolver() = default;
+  virtual PpeStats solve(const PpeProblem& problem, std::vector<double>& p) = 0;
+};
+
+}  // namespace overmps

@@ -1,0 +1,69 @@
+#include "probes/ProbeSampler.hpp"
+
+#include <algorithm>
+
+namespace overmps {
+
+ProbeSampler::ProbeSampler(const Scene& scene)
+    : pressure_(scene.pressure_probes), height_(scene.height_probes),
+      radius_(scene.numerics.probe_radius) {
+  if (scene.overlap) fine_region_ = scene.overlap->region;
+}
+
+std::vector<std::string> ProbeSampler::names() const {
+  std::vector<std::string> n;
+  for (const auto& p : pressure_) n.push_back(p.name);
+  for (const auto& h : height_) n.push_back(h.name);
+  return n;
+}
+
+double ProbeSampler::pressureAt(const Level& level, const Vec3& x) const {
+  const auto& parts = level.particles();
+  const double r = std::min(radius_ * level.spacing(), level.cells().cutoff());
+  const Kernel w{r};
+  double sw = 0, swp = 0;
+  level.cells().forEachWithin(parts.pos, x, r, [&](std::int32_t j) {
+    if (parts.kind[j] == Kind::Dummy) return;
+    const double wj = w((parts.pos[j] - x).norm());
+    sw += wj;
+    swp += wj * parts.p[j];
+  });
+  return sw > 0 ? swp / sw : 0.0;
+}
+
+double ProbeSampler::heightAt(const Level& level, double x, double y) const {
+  const auto& parts = level.particles();
+  const double l0 = level.spacing();
+  double h = 0;
+  for (std::size_t j = 0; j < parts.size(); ++j) {
+    if (parts.kind[j] != Kind::Fluid) continue;
+    const double tx = 1.0 - std::abs(parts.pos[j].x() - x) / l0;
+    if (tx <= 0) continue;
+    const double ty = 1.0 - std::abs(parts.pos[j].y() - y) / l0;
+    if (ty <= 0) continue;
+    h += tx * ty;
+  }
+  return h * l0;
+}
+
+void ProbeSampler::sample(const std::vector<const Level*>& levels, std::vector<double>& out) const {
+  out.clear();
+  // levels[0] is the coarse level; levels[1], if any, the fine level of the overlap region.
+  auto pick = [&](const Vec3& x) -> const Level& {
+    if (levels.size() > 1 && fine_region_ && fine_region_->contains(x)) return *levels[1];
+    return *levels[0];
+  };
+  for (const auto& p : pressure_) out.push_back(pressureAt(pick(p.position), p.position));
+  for (const auto& h : height_) {
+    // A gauge inside the region's footprint reads the fine level if the region spans the
+    // tank's full height; otherwise the column would be cut, so the coarse level answers.
+    const Level* lv = levels[0];
+    if (levels.size() > 1 && fine_region_) {
+      const auto& r = *fine_region_;
+      if (h.x >= r.min.x() && h.x <= r.max.x() && h.y >= r.min.y() && h.y <= r.max.y()) lv = levels[1];
+    }
+    out.push_back(heightAt(*lv, h.x, h.y));
+  }
+}
+
+}  // namespace overmps

@@ -1,0 +1,76 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Types.hpp"
+
+namespace overmps {
+
+struct PressureProbe {
+  std::string name;
+  Vec3 position;
+};
+
+struct HeightProbe {
+  std::string name;
+  double x = 0, y = 0;
+};
+
+/// Numerical parameters the paper leaves open, with documented defaults (README, "Method").
+/// Radii are in units of the particle spacing of the level they apply to.
+struct Numerics {
+  double re_number_density = 2.1;  ///< kernel radius for n, surface detection, gradient, divergence
+  double re_laplacian = 2.1;       ///< kernel radius for the Laplacian (PPE and viscosity)
+  double gamma = 0.01;             ///< weight of the number-density term in the PPE (9)
+  double surface_threshold = 0.9;  ///< alpha / |F|0 in (11)
+  double surface_density_ratio = 0.8;  ///< also surface when n < ratio * n0 (isolated particles)
+  double ppe_tolerance = 1.0e-6;   ///< relative residual of the CG solve
+  int ppe_max_iterations = 2000;
+  double compressibility = 4.5e-10;  ///< 1/Pa, water's; Ikeda et al. 2001 quasi-compressibility
+  double collision_distance = 0.5;   ///< in spacings; pairs closer than this collide
+  double restitution = 0.2;          ///< coefficient of the collision model (Lee et al. 2011)
+  int wall_layers = 3;               ///< one wall layer and wall_layers-1 dummy layers
+  bool clamp_negative_pressure = true;
+  double max_speed = 20.0;   ///< m/s; a particle faster than this means the run diverged
+  double probe_radius = 2.1;  ///< in spacings; Shepard mean of particle pressures for a probe
+  int sort_interval = 20;     ///< steps between reorderings of the particles by cell
+  /// Pressure gradient: "conservative" (eq. 5 of the paper) or "minimum" (p_i replaced by
+  /// the neighbourhood's minimum, Koshizuka & Oka 1996).
+  std::string gradient = "conservative";
+  /// Corrects the gradient of free-surface particles by the inverse moment matrix.
+  bool surface_gradient_correction = false;
+  /// Free-surface condition: "zero" (p = 0 on surface particles, the paper) or "virtual"
+  /// (every fluid particle solved; the missing part of its neighbourhood is air at p = 0).
+  std::string surface_pressure = "zero";
+};
+
+/// A region of interest with finer particles (section 3 of the paper).
+struct Overlap {
+  double spacing = 0;
+  Box region;
+};
+
+/// A scene after loading and validation: every value resolved, defaults filled in.
+struct Scene {
+  std::string file;  ///< where it was read from
+  std::string name;
+  double density = 1000.0;
+  double viscosity = 1.01e-6;
+  Vec3 gravity{0.0, 0.0, -9.8};
+  Box tank;
+  bool open_top = true;
+  std::vector<Box> obstacles;
+  std::vector<Box> fluid;
+  double spacing = 0;
+  double end_time = 0;
+  double courant = 0.2;
+  double max_dt = 1.0e-3;
+  std::vector<PressureProbe> pressure_probes;
+  std::vector<HeightProbe> height_probes;
+  double vtk_interval = 0;  ///< 0: no VTK output
+  Numerics numerics;
+  std::optional<Overlap> overlap;
+};
+
+}  // namespace overmps

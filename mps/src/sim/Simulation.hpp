@@ -1,0 +1,74 @@
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "level/Level.hpp"
+#include "probes/ProbeSampler.hpp"
+#include "scene/Scene.hpp"
+
+namespace overmps {
+
+struct Progress {
+  double time, end_time, dt, wall_s;
+  long step;
+  int ppe_iterations;
+  std::size_t particles;
+};
+
+/// Figures of a run, summed over its steps; written into run.json.
+struct RunStats {
+  long steps = 0;
+  long ppe_iterations_sum = 0;
+  int ppe_iterations_max = 0;
+  int ppe_iterations_last = 0;
+  long ppe_unconverged = 0;
+  double dt_min = 1e300, dt_max = 0;
+  double max_speed = 0;
+  long collisions = 0;
+  std::size_t max_penetrations = 0;
+  double particle_steps = 0;  // sum over steps of all particles of the levels
+};
+
+/// A scene's time loop: the levels, the time step rule, probes and output, divergence checks.
+class Simulation {
+ public:
+  explicit Simulation(const Scene& scene);
+  ~Simulation();
+
+  /// Time step: dt = min(max_dt, courant l0 / max|u|, time to the next output).
+  double nextDt() const;
+  /// One step of every level. Returns false (state unchanged) when the step diverged: a NaN, or
+  /// a fluid speed above numerics.max_speed.
+  bool step(double dt);
+
+  /// Runs to end_time writing probes.csv, particles.pvd + vtk/, run.json into out.
+  /// Returns the process exit code: 0 done, 3 diverged.
+  int run(const std::filesystem::path& out, double end_time,
+          const std::function<void(const Progress&)>& progress);
+
+  double time() const { return time_; }
+  const Level& coarse() const { return *coarse_; }
+  Level& coarse() { return *coarse_; }
+  const RunStats& stats() const { return stats_; }
+  /// Fluid particles now out of the fluid domain (in a wall or obstacle), and above the roof.
+  std::size_t penetrations() const;
+  std::size_t aboveRoof() const;
+
+ private:
+  nlohmann::ordered_json summary(const std::string& status, double wall_s, double cpu_s,
+                                 double end_time) const;
+  Scene scene_;
+  std::unique_ptr<Level> coarse_;
+  ProbeSampler probes_;
+  double time_ = 0;
+  double next_output_ = 0;
+  RunStats stats_;
+  double initial_volume_ = 0;
+  std::size_t initial_fluid_ = 0;
+};
+
+}  // namespace overmps
