@@ -32,20 +32,25 @@ void Level::prepare() {
 void Level::rebuildNeighbors() {
   const std::size_t n = parts_.size();
   cells_.bin(parts_.pos);
-  // Fluid rows first; then the rows of the wall particles within reach of some fluid particle.
-  // Dry walls and all dummies get no row: nothing of theirs enters the step.
-  need_.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) need_[i] = parts_.kind[i] == Kind::Fluid;
+  // Rows for the fluid and for the wall particles within reach of some fluid particle. Dry
+  // walls and all dummies get no row: nothing of theirs enters the step. One build over the
+  // walls of cells next to fluid, then the walls that found no fluid are dropped.
+  std::vector<std::uint8_t> fluid(n), wall(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    fluid[i] = parts_.kind[i] == Kind::Fluid;
+    wall[i] = parts_.kind[i] == Kind::Wall;
+  }
+  need_ = fluid;
+  cells_.markNearSeeds(fluid, wall, need_);
   cells_.build(parts_.pos, need_, nl_);
-  std::vector<std::uint8_t> wallNeed(n, 0);
-  bool any = false;
-  for (std::size_t i = 0; i < n; ++i)
-    if (need_[i])
-      for (auto j : nl_.of(i))
-        if (parts_.kind[j] == Kind::Wall && !wallNeed[j]) wallNeed[j] = 1, any = true;
-  if (any) {
-    for (std::size_t i = 0; i < n; ++i) need_[i] |= wallNeed[i];
-    cells_.build(parts_.pos, need_, nl_);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!wall[i] || !need_[i]) continue;
+    bool wet = false;
+    for (auto j : nl_.of(i)) wet = wet || fluid[j];
+    if (!wet) {
+      need_[i] = 0;
+      // Keep the row storage but make it empty: later loops skip rows with need_ == 0.
+    }
   }
 }
 
@@ -209,6 +214,7 @@ void Level::correct(double dt) {
   const bool minimumGradient = num_.gradient == "minimum";
   const bool differenceGradient = num_.gradient == "difference";
   const bool correctSurface = num_.surface_gradient_correction;
+  dv_.assign(n, Vec3::Zero());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (parts_.kind[i] != Kind::Fluid) continue;
@@ -224,9 +230,14 @@ void Level::correct(double dt) {
       const Eigen::Matrix3d m = ops::momentMatrix(parts_.pos, nl_, c_, i);
       if (m.determinant() > 0.1) grad = m.inverse() * g;
     }
-    const Vec3 du = -k * grad;
-    parts_.vel[i] += du;
-    parts_.pos[i] += dt * du;
+    dv_[i] = -k * grad;
+  }
+  // Applied after all gradients are known: they read the neighbours' positions.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (parts_.kind[i] != Kind::Fluid) continue;
+    parts_.vel[i] += dv_[i];
+    parts_.pos[i] += dt * dv_[i];
   }
 }
 

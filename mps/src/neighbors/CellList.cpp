@@ -74,6 +74,31 @@ void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_
   }
 }
 
+void CellList::markNearSeeds(const std::vector<std::uint8_t>& seed,
+                             const std::vector<std::uint8_t>& candidate,
+                             std::vector<std::uint8_t>& need) const {
+  const std::size_t cells = std::size_t(dims_[0]) * dims_[1] * dims_[2];
+  std::vector<std::uint8_t> seeded(cells, 0), near(cells, 0);
+  for (std::size_t i = 0; i < seed.size(); ++i)
+    if (seed[i]) seeded[cellOfParticle_[i]] = 1;
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < dims_[2]; ++c)
+    for (int b = 0; b < dims_[1]; ++b)
+      for (int a = 0; a < dims_[0]; ++a) {
+        bool any = false;
+        for (int dz = -1; dz <= 1 && !any; ++dz)
+          for (int dy = -1; dy <= 1 && !any; ++dy)
+            for (int dx = -1; dx <= 1 && !any; ++dx) {
+              const int x = a + dx, y = b + dy, z = c + dz;
+              if (x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) continue;
+              any = seeded[linear(x, y, z)];
+            }
+        near[linear(a, b, c)] = any;
+      }
+  for (std::size_t i = 0; i < need.size(); ++i)
+    if (candidate[i] && near[cellOfParticle_[i]]) need[i] = 1;
+}
+
 void bruteForceNeighbors(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need,
                          double cutoff, NeighborList& out) {
   const std::size_t n = pos.size();

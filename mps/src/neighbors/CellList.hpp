@@ -21,6 +21,11 @@ class CellList {
   void build(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need,
              NeighborList& out) const;
 
+  /// need[i] |= 1 for every particle i of `kind` whose cell touches a cell holding a particle
+  /// with seed[j] != 0 (a superset of those within the cut-off of a seed); needs bin() first.
+  void markNearSeeds(const std::vector<std::uint8_t>& seed, const std::vector<std::uint8_t>& candidate,
+                     std::vector<std::uint8_t>& need) const;
+
   /// Calls f(j) for every particle j within r of x (r <= cutoff); needs bin() first.
   template <class F>
   void forEachWithin(const std::vector<Vec3>& pos, const Vec3& x, double r, F&& f) const {
