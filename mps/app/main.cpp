@@ -36,6 +36,8 @@ void prepareOutput(const fs::path& out, bool force) {
   fs::path probeDir = out;
   while (!probeDir.empty() && !fs::exists(probeDir, ec)) probeDir = probeDir.parent_path();
   if (probeDir.empty()) probeDir = ".";
+  if (!fs::is_directory(probeDir, ec))
+    throw SceneError("--out", 0, "", "cannot create " + out.string() + ": " + probeDir.string() + " is not a directory");
   if (access(probeDir.c_str(), W_OK | X_OK) != 0)
     throw SceneError("--out", 0, "", "cannot write into " + probeDir.string());
 }

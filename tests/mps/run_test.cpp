@@ -1,0 +1,146 @@
+// End-to-end runs of the overmps binary: the command-line contract and physics regressions.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kBin = OVERMPS_BIN;
+const std::string kCases = OVERMPS_CASES;
+
+fs::path scratch(const std::string& name) {
+  auto d = fs::temp_directory_path() / ("overmps_run_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+int run(const std::string& args, const fs::path& log) {
+  const int rc = std::system((kBin + " " + args + " >" + log.string() + " 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string slurp(const fs::path& f) {
+  std::ifstream in(f);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// probes.csv as columns by name.
+std::map<std::string, std::vector<double>> readProbes(const fs::path& f) {
+  std::ifstream in(f);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream h(line);
+  for (std::string c; std::getline(h, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream r(line);
+    std::size_t k = 0;
+    for (std::string c; std::getline(r, c, ','); ++k) cols[names.at(k)].push_back(std::stod(c));
+    EXPECT_EQ(k, names.size()) << "ragged row: " << line;
+  }
+  return cols;
+}
+}  // namespace
+
+TEST(Cli, BadInputExitsTwoNamingFileLineKeyAndWritesNothing) {
+  const auto dir = scratch("bad");
+  fs::create_directories(dir);
+  const auto scene = dir / "bad.yaml";
+  std::string text = slurp(kCases + "/hydrostatic.yaml");
+  text.replace(text.find("spacing: 0.05"), 13, "spacing: -0.05");
+  std::ofstream(scene) << text;
+  const auto out = dir / "out";
+  EXPECT_EQ(run("run " + scene.string() + " --out " + out.string(), dir / "log"), 2);
+  const auto log = slurp(dir / "log");
+  EXPECT_NE(log.find("bad.yaml:"), std::string::npos) << log;
+  EXPECT_NE(log.find("resolution.spacing"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run("run " + (dir / "missing.yaml").string() + " --out " + out.string(), dir / "log2"), 2);
+  EXPECT_NE(slurp(dir / "log2").find("missing.yaml"), std::string::npos);
+  EXPECT_EQ(run("check " + scene.string(), dir / "log3"), 2);
+}
+
+TEST(Cli, RefusesANonEmptyOutputDirectoryAndAnUnwritableOne) {
+  const auto dir = scratch("refuse");
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "keep.txt") << "user data";
+  const std::string scene = kCases + "/hydrostatic.yaml";
+  EXPECT_EQ(run("run " + scene + " --out " + (dir / "out").string() + " --end-time 0.01", dir / "log"), 2);
+  EXPECT_EQ(slurp(dir / "out" / "keep.txt"), "user data");
+  EXPECT_FALSE(fs::exists(dir / "out" / "probes.csv"));
+  // --force writes the results and leaves the user's own file alone.
+  EXPECT_EQ(run("run " + scene + " --out " + (dir / "out").string() + " --end-time 0.01 --force", dir / "log"), 0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "probes.csv"));
+  EXPECT_EQ(slurp(dir / "out" / "keep.txt"), "user data");
+  // A directory below a regular file cannot be made.
+  std::ofstream(dir / "afile") << "x";
+  EXPECT_EQ(run("run " + scene + " --out " + (dir / "afile" / "sub").string() + " --end-time 0.01", dir / "log2"), 2);
+  EXPECT_NE(slurp(dir / "log2").find("afile"), std::string::npos);
+}
+
+TEST(Cli, CheckPrintsTheResolvedScene) {
+  const auto dir = scratch("check");
+  fs::create_directories(dir);
+  ASSERT_EQ(run("check " + kCases + "/kleefsman-uni-coarse.yaml --set numerics.gamma=0.02", dir / "out.json"), 0);
+  const auto j = nlohmann::json::parse(slurp(dir / "out.json"));
+  EXPECT_EQ(j["name"], "kleefsman-uni-coarse");
+  EXPECT_DOUBLE_EQ(j["numerics"]["gamma"].get<double>(), 0.02);
+  EXPECT_DOUBLE_EQ(j["numerics"]["re_number_density"].get<double>(), 2.1);  // a default, resolved
+  EXPECT_EQ(j["probes"]["pressure"].size(), 8u);
+  EXPECT_EQ(j["probes"]["height"].size(), 4u);
+}
+
+// Still water, 0.4 m deep at spacing 0.05, for 1 s: hydrostatic pressure at the floor probe,
+// water at rest, nothing through the walls.
+TEST(Physics, HydrostaticColumnStaysAtRest) {
+  const auto dir = scratch("hydrostatic");
+  ASSERT_EQ(run("run " + kCases + "/hydrostatic.yaml --out " + dir.string() + " --end-time 1.0", dir.string() + ".log"), 0)
+      << slurp(dir.string() + ".log");
+  const auto info = nlohmann::json::parse(slurp(dir / "run.json"));
+  const auto probes = readProbes(dir / "probes.csv");
+  const auto& t = probes.at("time");
+  const auto& p = probes.at("floor");
+  // Mean over the last 0.1 s (the PPE pressure is noisy step to step).
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] > t.back() - 0.1) sum += p[k], ++n;
+  const double rgh = 1000.0 * 9.8 * (0.4 - 0.05);
+  EXPECT_NEAR(sum / n, rgh, 0.05 * rgh);
+  EXPECT_LT(info["max_speed"].get<double>(), 0.05);
+  EXPECT_EQ(info["penetrations"]["max"].get<int>(), 0);
+  EXPECT_EQ(info["above_roof"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(info["fluid_volume"]["final"].get<double>(), info["fluid_volume"]["initial"].get<double>());
+}
+
+// The MARIN dam break at 0.04 m reaches the box: P1 rises (first exceeds 1 kPa) between
+// 0.35 and 0.50 s (the experiment: 0.394 s).
+TEST(Physics, DamBreakReachesTheBoxOnTime) {
+  const auto dir = scratch("dambreak");
+  ASSERT_EQ(run("run " + kCases + "/kleefsman-uni-coarse.yaml --out " + dir.string() +
+                    " --end-time 0.5 --set output.vtk_interval=0",
+                dir.string() + ".log"),
+            0)
+      << slurp(dir.string() + ".log");
+  const auto probes = readProbes(dir / "probes.csv");
+  const auto& t = probes.at("time");
+  const auto& p1 = probes.at("P1");
+  double onset = -1;
+  for (std::size_t k = 0; k < t.size() && onset < 0; ++k)
+    if (p1[k] > 1000.0) onset = t[k];
+  EXPECT_GE(onset, 0.35);
+  EXPECT_LE(onset, 0.50);
+  EXPECT_FALSE(fs::exists(dir / "particles.pvd"));  // no VTK asked for, none written
+}

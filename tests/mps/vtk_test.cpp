@@ -1,0 +1,67 @@
+// What the VTK writer writes reads back through VTK's own reader with the same values.
+#include <gtest/gtest.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "output/VtkSeries.hpp"
+
+using namespace overmps;
+namespace fs = std::filesystem;
+
+TEST(VtkSeries, RoundTripThroughVtksReader) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Particles coarse, fine;
+  for (int i = 0; i < 500; ++i) {
+    coarse.add(Vec3(u(rng), u(rng), u(rng)), Kind(i % 3), Vec3(u(rng), u(rng), u(rng)));
+    coarse.p.back() = 1000 * u(rng);
+    coarse.n.back() = 10 + u(rng);
+    coarse.surface.back() = i % 5 == 0;
+  }
+  for (int i = 0; i < 50; ++i) fine.add(Vec3(u(rng), u(rng), u(rng)), Kind::Fluid);
+  const fs::path dir = fs::temp_directory_path() / ("overmps_vtk_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  VtkSeries series(dir);
+  series.write(0.0, {&coarse});
+  series.write(0.25, {&coarse, &fine});
+  ASSERT_TRUE(fs::exists(dir / "particles.pvd"));
+  std::ifstream pvd(dir / "particles.pvd");
+  std::stringstream text;
+  text << pvd.rdbuf();
+  EXPECT_NE(text.str().find("timestep=\"0.25\""), std::string::npos);
+  EXPECT_NE(text.str().find("vtk/particles_00001.vtu"), std::string::npos);
+
+  vtkNew<vtkXMLUnstructuredGridReader> r;
+  r->SetFileName((dir / "vtk/particles_00001.vtu").c_str());
+  r->Update();
+  auto* g = r->GetOutput();
+  ASSERT_EQ(g->GetNumberOfPoints(), 550);
+  auto* pd = g->GetPointData();
+  for (const char* name : {"pressure", "velocity", "type", "free_surface", "number_density", "level"})
+    ASSERT_NE(pd->GetArray(name), nullptr) << name;
+  for (vtkIdType i = 0; i < 500; ++i) {
+    double x[3];
+    g->GetPoint(i, x);
+    EXPECT_EQ(Vec3(x[0], x[1], x[2]), coarse.pos[i]);
+    EXPECT_EQ(pd->GetArray("pressure")->GetTuple1(i), coarse.p[i]);
+    EXPECT_EQ(pd->GetArray("number_density")->GetTuple1(i), coarse.n[i]);
+    EXPECT_EQ(pd->GetArray("type")->GetTuple1(i), double(int(coarse.kind[i])));
+    EXPECT_EQ(pd->GetArray("free_surface")->GetTuple1(i), double(coarse.surface[i]));
+    EXPECT_EQ(pd->GetArray("level")->GetTuple1(i), 0.0);
+    const double* v = pd->GetArray("velocity")->GetTuple3(i);
+    EXPECT_EQ(Vec3(v[0], v[1], v[2]), coarse.vel[i]);
+  }
+  EXPECT_EQ(pd->GetArray("level")->GetTuple1(520), 1.0);
+  // No temporary file is left behind.
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}
