@@ -72,6 +72,7 @@ StepStats Level::step(double dt) {
   t0 = Clock::now();
   st.collisions = collide(dt);
   densityAndSurface();
+  if (hooks_) hooks_->afterSurface(*this);
   times_.density_surface_s += since(t0);
 
   st.ppe = solvePressure(dt);

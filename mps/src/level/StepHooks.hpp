@@ -12,6 +12,8 @@ class StepHooks {
   virtual ~StepHooks() = default;
   /// After the neighbour lists are rebuilt at r*, before the PPE: births, removals, flags.
   virtual void afterNeighbors(Level& level, double dt) {}
+  /// After number density and free-surface flags: a truncated boundary decides its own.
+  virtual void afterSurface(Level& level) {}
   /// Eq. (16): per particle, virtual-neighbour weight (n0 - n*_i) and its pressure p_cell.
   /// Returns false when no particle needs the correction.
   virtual bool ppeCorrection(const Level& level, std::vector<double>& weight,

@@ -1,6 +1,7 @@
 #include "probes/ProbeSampler.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace overmps {
 
@@ -31,12 +32,12 @@ double ProbeSampler::pressureAt(const Level& level, const Vec3& x) const {
   return sw > 0 ? swp / sw : 0.0;
 }
 
-double ProbeSampler::heightAt(const Level& level, double x, double y) const {
+double ProbeSampler::heightAt(const Level& level, double x, double y, double zmin, double zmax) const {
   const auto& parts = level.particles();
   const double l0 = level.spacing();
   double h = 0;
   for (std::size_t j = 0; j < parts.size(); ++j) {
-    if (parts.kind[j] != Kind::Fluid) continue;
+    if (parts.kind[j] != Kind::Fluid || parts.pos[j].z() < zmin || parts.pos[j].z() >= zmax) continue;
     const double tx = 1.0 - std::abs(parts.pos[j].x() - x) / l0;
     if (tx <= 0) continue;
     const double ty = 1.0 - std::abs(parts.pos[j].y() - y) / l0;
@@ -55,14 +56,17 @@ void ProbeSampler::sample(const std::vector<const Level*>& levels, std::vector<d
   };
   for (const auto& p : pressure_) out.push_back(pressureAt(pick(p.position), p.position));
   for (const auto& h : height_) {
-    // A gauge inside the region's footprint reads the fine level if the region spans the
-    // tank's full height; otherwise the column would be cut, so the coarse level answers.
-    const Level* lv = levels[0];
+    // A gauge in the region's footprint: the fine level below the region's top, the coarse
+    // level above it (the column is cut by the region's top face, if that is below the rim).
     if (levels.size() > 1 && fine_region_) {
       const auto& r = *fine_region_;
-      if (h.x >= r.min.x() && h.x <= r.max.x() && h.y >= r.min.y() && h.y <= r.max.y()) lv = levels[1];
+      if (h.x >= r.min.x() && h.x <= r.max.x() && h.y >= r.min.y() && h.y <= r.max.y()) {
+        out.push_back(heightAt(*levels[1], h.x, h.y, -INFINITY, r.max.z()) +
+                      heightAt(*levels[0], h.x, h.y, r.max.z(), INFINITY));
+        continue;
+      }
     }
-    out.push_back(heightAt(*lv, h.x, h.y));
+    out.push_back(heightAt(*levels[0], h.x, h.y));
   }
 }
 

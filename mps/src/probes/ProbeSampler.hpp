@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,9 @@ class ProbeSampler {
   /// whose `covers` says the point is in its domain (the coarse level covers everything).
   void sample(const std::vector<const Level*>& levels, std::vector<double>& out) const;
   double pressureAt(const Level& level, const Vec3& x) const;
-  double heightAt(const Level& level, double x, double y) const;
+  /// Only fluid particles with zmin <= z < zmax count.
+  double heightAt(const Level& level, double x, double y, double zmin = -INFINITY,
+                  double zmax = INFINITY) const;
 
  private:
   std::vector<PressureProbe> pressure_;

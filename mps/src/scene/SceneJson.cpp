@@ -45,7 +45,10 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
                    {"gradient", n.gradient},
                    {"surface_gradient_correction", n.surface_gradient_correction},
                    {"surface_pressure", n.surface_pressure}};
-  if (s.overlap) j["overlap"] = {{"spacing", s.overlap->spacing}, {"region", box(s.overlap->region)}};
+  if (s.overlap)
+    j["overlap"] = {{"spacing", s.overlap->spacing},      {"region", box(s.overlap->region)},
+                    {"band_layers", s.overlap->band_layers}, {"chi0", s.overlap->chi0},
+                    {"gradient", s.overlap->gradient}};
   return j;
 }
 

@@ -376,12 +376,19 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   if (const auto& num = root["numerics"]) readNumerics(r, num, s.numerics);
 
   if (const auto& ov = root["overlap"]) {
-    r.checkKeys(ov, "overlap", {"spacing", "region"});
+    r.checkKeys(ov, "overlap", {"spacing", "region", "band_layers", "chi0", "gradient"});
     r.require(ov, "overlap", "spacing");
     r.require(ov, "overlap", "region");
     Overlap o;
     o.spacing = r.positive(ov["spacing"], "overlap.spacing");
     o.region = r.box(ov["region"], "overlap.region");
+    if (ov["band_layers"]) o.band_layers = r.integer(ov["band_layers"], "overlap.band_layers", 1, 10);
+    if (ov["chi0"]) o.chi0 = r.positive(ov["chi0"], "overlap.chi0");
+    if (ov["gradient"]) {
+      o.gradient = r.string(ov["gradient"], "overlap.gradient");
+      if (o.gradient != "conservative" && o.gradient != "difference")
+        r.fail(ov["gradient"], "overlap.gradient", "must be 'conservative' or 'difference'");
+    }
     s.overlap = o;
   }
   validate(r, root, s);

@@ -20,6 +20,56 @@ Simulation::Simulation(const Scene& scene)
   coarse_->prepare();
   initial_fluid_ = coarse_->particles().count(Kind::Fluid);
   initial_volume_ = double(initial_fluid_) * std::pow(scene.spacing, 3);
+  if (scene.overlap) {
+    // Fine walls and dummies a few layers beyond the region, fine fluid only inside it.
+    Box clip = scene.overlap->region;
+    const double pad = scene.numerics.wall_layers * scene.overlap->spacing;
+    clip.min.array() -= pad;
+    clip.max.array() += pad;
+    fine_ = makeLevel(scene, scene.overlap->spacing, clip);
+    coupling_ = std::make_unique<OverlapCoupling>(scene, *coarse_);
+    coupling_->removal(*fine_);
+    fine_->setHooks(coupling_.get());
+    coupling_->sampleCoarse(1);
+    fine_->prepare();
+    stats_.fine_fluid_max = fine_->particles().count(Kind::Fluid);
+  }
+}
+
+std::vector<const Level*> Simulation::levels() const {
+  std::vector<const Level*> l{coarse_.get()};
+  if (fine_) l.push_back(fine_.get());
+  return l;
+}
+
+double Simulation::volumeDrift() const {
+  if (!fine_) return 0.0;
+  const double vc = coupling_->coarseVolumeInRegion();
+  const double vf = double(fine_->particles().count(Kind::Fluid)) * std::pow(scene_.overlap->spacing, 3);
+  return vc > 0 ? (vf - vc) / vc : 0.0;
+}
+
+/// The fine level over one coarse step: as many sub-steps as its own Courant limit needs,
+/// with the coarse values at the imaginary cells interpolated linearly in time between the
+/// start and the end of the coarse step. Before each sub-step, births; after it, removals.
+bool Simulation::stepFine(double dt) {
+  const double lf = scene_.overlap->spacing;
+  const double umax = fine_->maxFluidSpeed();
+  double dtf = std::min(dt, scene_.max_dt);
+  if (umax > 0) dtf = std::min(dtf, scene_.courant * lf / umax);
+  const int sub = std::max(1, int(std::ceil(dt / dtf - 1e-9)));
+  for (int k = 1; k <= sub; ++k) {
+    coupling_->setTheta(double(k) / sub);
+    const int born = coupling_->birth(*fine_);
+    stats_.births += born;
+    if (born > 0) fine_->rebuildNeighbors();
+    fine_->step(dt / sub);
+    stats_.removals += coupling_->removal(*fine_);
+    ++stats_.fine_substeps;
+    stats_.particle_steps += double(fine_->particles().size());
+    if (!(fine_->maxFluidSpeed() <= scene_.numerics.max_speed)) return false;
+  }
+  return true;
 }
 
 Simulation::~Simulation() = default;
@@ -38,35 +88,60 @@ double Simulation::nextDt() const {
 
 bool Simulation::step(double dt) {
   const Particles backup = coarse_->particles();
+  Particles fineBackup;
+  if (fine_) {
+    fineBackup = fine_->particles();
+    coupling_->keepStart();  // the values sampled at the end of the last step are the start's
+  }
   const auto st = coarse_->step(dt);
-  const double umax = coarse_->maxFluidSpeed();
-  if (!(umax <= scene_.numerics.max_speed)) {
+  double umax = coarse_->maxFluidSpeed();
+  bool ok = umax <= scene_.numerics.max_speed;
+  if (ok && fine_) {
+    coupling_->sampleCoarse(1);
+    ok = stepFine(dt);
+    if (ok) umax = std::max(umax, fine_->maxFluidSpeed());
+  }
+  if (!ok) {
     coarse_->particles() = backup;
     coarse_->rebuildNeighbors();
+    if (fine_) {
+      fine_->particles() = fineBackup;
+      fine_->rebuildNeighbors();
+    }
     stats_.max_speed = std::max(stats_.max_speed, std::isfinite(umax) ? umax : 1e300);
     return false;
   }
   time_ += dt;
   ++stats_.steps;
-  stats_.ppe_iterations_sum += st.ppe.iterations;
   stats_.ppe_iterations_last = st.ppe.iterations;
   stats_.ppe_iterations_max = std::max(stats_.ppe_iterations_max, st.ppe.iterations);
+  stats_.ppe_iterations_sum += st.ppe.iterations;
   stats_.ppe_unconverged += !st.ppe.converged;
   stats_.dt_min = std::min(stats_.dt_min, dt);
   stats_.dt_max = std::max(stats_.dt_max, dt);
   stats_.max_speed = std::max(stats_.max_speed, umax);
   stats_.collisions += st.collisions;
   stats_.particle_steps += double(coarse_->particles().size());
+  if (fine_) {
+    const auto nf = fine_->particles().count(Kind::Fluid);
+    stats_.fine_fluid_max = std::max(stats_.fine_fluid_max, nf);
+    const double drift = volumeDrift();
+    stats_.volume_drift_max = std::max(stats_.volume_drift_max, std::abs(drift));
+    if (stats_.history.empty() || time_ >= stats_.history.back()[0] + 0.01 - 1e-12)
+      stats_.history.push_back({time_, double(nf), double(stats_.births), double(stats_.removals), drift});
+  }
   return true;
 }
 
 std::size_t Simulation::penetrations() const {
   GeometrySpec g{scene_.tank, scene_.open_top, scene_.obstacles, {}, scene_.spacing, 0, {}};
   if (scene_.open_top) g.tank.max.z() = INFINITY;
-  const auto& p = coarse_->particles();
   std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fluid && !inFluidDomain(g, p.pos[i])) ++n;
+  for (const Level* l : levels()) {
+    const auto& p = l->particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::Fluid && !inFluidDomain(g, p.pos[i])) ++n;
+  }
   return n;
 }
 
@@ -117,6 +192,29 @@ nlohmann::ordered_json Simulation::summary(const std::string& status, double wal
                         {"ppe_assembly", t.ppe_assembly_s},
                         {"ppe_solve", t.ppe_solve_s},
                         {"correction", t.correction_s}};
+  if (fine_) {
+    const auto& f = fine_->particles();
+    auto hist = nlohmann::ordered_json::array();
+    for (const auto& h : stats_.history) hist.push_back({h[0], h[1], h[2], h[3], h[4]});
+    j["overlap"] = {
+        {"spacing", scene_.overlap->spacing},
+        {"imaginary_cells", coupling_->cells()},
+        {"inflow_cells", coupling_->inflowCells()},
+        {"fine_particles", {{"fluid_max", stats_.fine_fluid_max},
+                            {"fluid_final", f.count(Kind::Fluid)},
+                            {"wall", f.count(Kind::Wall)},
+                            {"dummy", f.count(Kind::Dummy)}}},
+        {"births", stats_.births},
+        {"removals", stats_.removals},
+        {"fine_substeps", stats_.fine_substeps},
+        {"volume_drift", {{"final", volumeDrift()}, {"max_abs", stats_.volume_drift_max}}},
+        {"history_columns", {"time", "fine_fluid", "births", "removals", "volume_drift"}},
+        {"history", hist}};
+    const auto& ft = fine_->times();
+    j["phase_times_s"]["fine"] = {{"explicit", ft.explicit_s},         {"neighbors", ft.neighbors_s},
+                                  {"density_surface", ft.density_surface_s}, {"ppe_assembly", ft.ppe_assembly_s},
+                                  {"ppe_solve", ft.ppe_solve_s},       {"correction", ft.correction_s}};
+  }
   j["scene"] = sceneToJson(scene_);
   return j;
 }
@@ -135,11 +233,16 @@ int Simulation::run(const std::filesystem::path& out, double end_time,
   std::vector<double> values;
   auto sample = [&] {
     if (probes_.size() == 0) return;
-    probes_.sample({coarse_.get()}, values);
+    probes_.sample(levels(), values);
     csv.row(time_, values);
   };
+  auto particles = [&] {
+    std::vector<const Particles*> v;
+    for (const Level* l : levels()) v.push_back(&l->particles());
+    return v;
+  };
   auto frame = [&] {
-    vtk.write(time_, {&coarse_->particles()});
+    vtk.write(time_, particles());
     next_output_ += scene_.vtk_interval;
   };
   auto writeSummary = [&](const std::string& status) {
@@ -153,7 +256,7 @@ int Simulation::run(const std::filesystem::path& out, double end_time,
     double dt = std::min(nextDt(), end_time - time_);
     if (!step(dt)) {
       // The state is the last good one: write it, and say so.
-      if (scene_.vtk_interval > 0) vtk.write(time_, {&coarse_->particles()});
+      if (scene_.vtk_interval > 0) vtk.write(time_, particles());
       writeSummary("diverged");
       return 3;
     }

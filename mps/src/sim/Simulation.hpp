@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "level/Level.hpp"
+#include "overlap/OverlapCoupling.hpp"
 #include "probes/ProbeSampler.hpp"
 #include "scene/Scene.hpp"
 
@@ -31,6 +33,12 @@ struct RunStats {
   long collisions = 0;
   std::size_t max_penetrations = 0;
   double particle_steps = 0;  // sum over steps of all particles of the levels
+  // Fine level (overlap) only:
+  long fine_substeps = 0;
+  long births = 0, removals = 0;
+  std::size_t fine_fluid_max = 0;
+  double volume_drift_max = 0;  // max |V_fine - V_coarse,region| / V_coarse,region
+  std::vector<std::array<double, 5>> history;  // t, fine fluid, births, removals, drift
 };
 
 /// A scene's time loop: the levels, the time step rule, probes and output, divergence checks.
@@ -53,6 +61,9 @@ class Simulation {
   double time() const { return time_; }
   const Level& coarse() const { return *coarse_; }
   Level& coarse() { return *coarse_; }
+  const Level* fine() const { return fine_.get(); }
+  /// Fine water volume against the coarse water volume in the region: (V_f - V_c) / V_c.
+  double volumeDrift() const;
   const RunStats& stats() const { return stats_; }
   /// Fluid particles now out of the fluid domain (in a wall or obstacle), and above the roof.
   std::size_t penetrations() const;
@@ -63,7 +74,11 @@ class Simulation {
                                  double end_time) const;
   Scene scene_;
   std::unique_ptr<Level> coarse_;
+  std::unique_ptr<Level> fine_;
+  std::unique_ptr<OverlapCoupling> coupling_;
   ProbeSampler probes_;
+  bool stepFine(double dt);
+  std::vector<const Level*> levels() const;
   double time_ = 0;
   double next_output_ = 0;
   RunStats stats_;

@@ -1,0 +1,187 @@
+#include "overlap/OverlapCoupling.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "geometry/ParticleGenerator.hpp"
+#include "overlap/CoveredLength.hpp"
+
+namespace overmps {
+
+OverlapCoupling::OverlapCoupling(const Scene& scene, const Level& coarse)
+    : coarse_(coarse),
+      region_(scene.overlap->region),
+      l_f_(scene.overlap->spacing),
+      chi0_(scene.overlap->chi0),
+      difference_gradient_(scene.overlap->gradient == "difference"),
+      origin_(scene.tank.min) {
+  const double eps = 1e-9;
+  for (int a = 0; a < 3; ++a) {
+    lo_[a] = long(std::ceil((region_.min[a] - origin_[a]) / l_f_ - eps));
+    hi_[a] = long(std::floor((region_.max[a] - origin_[a]) / l_f_ + eps));  // exclusive
+  }
+  // Truncated faces: region faces that are not on the tank's boundary.
+  std::vector<std::pair<int, double>> faces;  // (axis, coordinate)
+  for (int a = 0; a < 3; ++a) {
+    if (region_.min[a] > scene.tank.min[a] + eps) faces.emplace_back(a, region_.min[a]);
+    if (region_.max[a] < scene.tank.max[a] - eps) faces.emplace_back(a, region_.max[a]);
+  }
+  GeometrySpec g{scene.tank, scene.open_top, scene.obstacles, {}, l_f_, 0, {}};
+  const long nx = hi_[0] - lo_[0], ny = hi_[1] - lo_[1], nz = hi_[2] - lo_[2];
+  band_.assign(std::size_t(std::max(0L, nx * ny * nz)), -1);
+  const double depth = scene.overlap->band_layers * l_f_;
+  for (long k = 0; k < nz; ++k)
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i) {
+        const Vec3 c = origin_ + Vec3(lo_[0] + i + 0.5, lo_[1] + j + 0.5, lo_[2] + k + 0.5) * l_f_;
+        if (!inFluidDomain(g, c)) continue;
+        double d = std::numeric_limits<double>::infinity();
+        for (const auto& [a, x] : faces) d = std::min(d, std::abs(c[a] - x));
+        if (d >= depth) continue;
+        band_[std::size_t((k * ny + j) * nx + i)] = std::int32_t(centre_.size());
+        centre_.push_back(c);
+        outer_.push_back(d < l_f_);
+      }
+  for (int s = 0; s < 2; ++s) {
+    p_[s].assign(centre_.size(), 0.0);
+    chi_[s].assign(centre_.size(), 0.0);
+    u_[s].assign(centre_.size(), Vec3::Zero());
+  }
+}
+
+std::size_t OverlapCoupling::inflowCells() const {
+  std::size_t n = 0;
+  for (auto o : outer_) n += o;
+  return n;
+}
+
+std::int64_t OverlapCoupling::cellOf(const Vec3& x) const {
+  std::array<long, 3> c{};
+  for (int a = 0; a < 3; ++a) {
+    const double v = std::floor((x[a] - origin_[a]) / l_f_);
+    if (!std::isfinite(v)) return -1;
+    c[a] = long(v);
+    if (c[a] < lo_[a] || c[a] >= hi_[a]) return -1;
+  }
+  const long nx = hi_[0] - lo_[0], ny = hi_[1] - lo_[1];
+  return band_[std::size_t(((c[2] - lo_[2]) * ny + (c[1] - lo_[1])) * nx + (c[0] - lo_[0]))];
+}
+
+double OverlapCoupling::coveredFraction(const Level& coarse, const Vec3& c, double l_f) {
+  const auto& parts = coarse.particles();
+  const double R = 0.5 * coarse.spacing(), r = 0.5 * l_f;
+  double cover = 0;
+  coarse.cells().forEachWithin(parts.pos, c, std::sqrt(3.0) * (R + r), [&](std::int32_t j) {
+    if (parts.kind[j] != Kind::Fluid) return;
+    double v = 1;
+    for (int a = 0; a < 3 && v > 0; ++a) v *= coveredLength(c[a] - r, c[a] + r, parts.pos[j][a], R);
+    cover += v;
+  });
+  return cover / (l_f * l_f * l_f);
+}
+
+void OverlapCoupling::sampleCoarse(int s) {
+  const auto& parts = coarse_.particles();
+  const double re = coarse_.constants().w_n.re;
+  const Kernel w{re};
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < centre_.size(); ++k) {
+    const Vec3& c = centre_[k];
+    double sw = 0, swp = 0, swu = 0;
+    Vec3 su = Vec3::Zero();
+    coarse_.cells().forEachWithin(parts.pos, c, re, [&](std::int32_t j) {
+      if (parts.kind[j] == Kind::Dummy) return;
+      const double wj = w((parts.pos[j] - c).norm());
+      sw += wj;
+      swp += wj * parts.p[j];
+      if (parts.kind[j] == Kind::Fluid) swu += wj, su += wj * parts.vel[j];
+    });
+    p_[s][k] = sw > 0 ? swp / sw : 0.0;
+    u_[s][k] = swu > 0 ? Vec3(su / swu) : Vec3::Zero();
+    chi_[s][k] = coveredFraction(coarse_, c, l_f_);
+  }
+}
+
+int OverlapCoupling::removal(Level& fine) {
+  auto& p = fine.particles();
+  std::vector<std::uint8_t> out(p.size(), 0);
+  int n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid && !region_.contains(p.pos[i])) out[i] = 1, ++n;
+  if (n > 0) p.erase(out);
+  return n;
+}
+
+int OverlapCoupling::birth(Level& fine) {
+  auto& p = fine.particles();
+  std::vector<std::uint8_t> occupied(centre_.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    const auto c = cellOf(p.pos[i]);
+    if (c >= 0) occupied[std::size_t(c)] = 1;
+  }
+  int n = 0;
+  for (std::size_t k = 0; k < centre_.size(); ++k) {
+    if (!outer_[k] || occupied[k] || !(chi(k) > chi0_)) continue;
+    p.add(centre_[k], Kind::Fluid, (1 - theta_) * u_[0][k] + theta_ * u_[1][k]);
+    p.p.back() = pCell(k);
+    ++n;
+  }
+  return n;
+}
+
+void OverlapCoupling::afterSurface(Level& level) {
+  auto& p = level.particles();
+  const auto& active = level.active();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!active[i] || p.kind[i] == Kind::Dummy) continue;
+    const auto c = cellOf(p.pos[i]);
+    if (c >= 0) p.surface[i] = !(chi(std::size_t(c)) > chi0_);
+  }
+}
+
+bool OverlapCoupling::ppeCorrection(const Level& level, std::vector<double>& weight,
+                                    std::vector<double>& p_cell) {
+  const auto& p = level.particles();
+  const auto& nl = level.neighbors();
+  const auto& c = level.constants();
+  weight.assign(p.size(), 0.0);
+  p_cell.assign(p.size(), 0.0);
+  bool any = false;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid || p.surface[i]) continue;
+    const auto k = cellOf(p.pos[i]);
+    if (k < 0) continue;
+    double n = 0;
+    for (auto j : nl.of(i)) n += c.w_lap((p.pos[j] - p.pos[i]).norm());
+    weight[i] = std::max(0.0, c.n0_lap - n);
+    p_cell[i] = pCell(std::size_t(k));
+    any = true;
+  }
+  return any;
+}
+
+bool OverlapCoupling::gradientReference(const Level& level, std::vector<double>& p_self) {
+  const auto& p = level.particles();
+  p_self.assign(p.size(), std::numeric_limits<double>::quiet_NaN());
+  bool any = false;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    const auto k = cellOf(p.pos[i]);
+    if (k < 0) continue;
+    // (18): p_j + p_cell; (17): p_j - p_cell, i.e. p_self = -p_cell in the conservative form.
+    p_self[i] = difference_gradient_ ? -pCell(std::size_t(k)) : pCell(std::size_t(k));
+    any = true;
+  }
+  return any;
+}
+
+double OverlapCoupling::coarseVolumeInRegion() const {
+  const auto& p = coarse_.particles();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid && region_.contains(p.pos[i])) ++n;
+  return double(n) * std::pow(coarse_.spacing(), 3);
+}
+
+}  // namespace overmps
