@@ -12,6 +12,10 @@
 
 namespace fs = std::filesystem;
 
+// Bound on the fine-volume drift of the overlapping dam break (run.json overlap.volume_drift.max_abs),
+// set from the measurement in the README (section "Overlapping MPS").
+constexpr double OVERLAP_DRIFT_BOUND = 0.5;
+
 namespace {
 const std::string kBin = OVERMPS_BIN;
 const std::string kCases = OVERMPS_CASES;
@@ -143,4 +147,51 @@ TEST(Physics, DamBreakReachesTheBoxOnTime) {
   EXPECT_GE(onset, 0.35);
   EXPECT_LE(onset, 0.50);
   EXPECT_FALSE(fs::exists(dir / "particles.pvd"));  // no VTK asked for, none written
+}
+
+// Still water with a fine region in the middle of the tank (issue 5): the region stays full of
+// fine particles (within 3 % of its water volume / l_f^3), the fine pressure hydrostatic,
+// no fine particle in a wall.
+TEST(Physics, OverlapRegionInStillWaterStaysFull) {
+  const auto dir = scratch("hydrostatic-overlap");
+  ASSERT_EQ(run("run " + kCases + "/hydrostatic-overlap.yaml --out " + dir.string() + " --end-time 1.0",
+                dir.string() + ".log"),
+            0)
+      << slurp(dir.string() + ".log");
+  const auto info = nlohmann::json::parse(slurp(dir / "run.json"));
+  const double expected = 0.3 * 0.3 * 0.3 / std::pow(0.025, 3);  // region fully under water
+  for (const auto& h : info["overlap"]["history"]) {
+    EXPECT_NEAR(h[1].get<double>(), expected, 0.03 * expected) << "t = " << h[0];
+  }
+  const auto probes = readProbes(dir / "probes.csv");
+  const auto& t = probes.at("time");
+  const auto& p = probes.at("floor");  // (0.3, 0.15, 0.05): inside the region, a fine value
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] > t.back() - 0.1) sum += p[k], ++n;
+  const double rgh = 1000.0 * 9.8 * (0.4 - 0.05);
+  EXPECT_NEAR(sum / n, rgh, 0.05 * rgh);
+  EXPECT_EQ(info["penetrations"]["max"].get<int>(), 0);
+}
+
+// The dam break through the region (issue 5): fine particles are born on the inflow side and
+// removed where they leave; counts and the volume drift are logged and bounded.
+TEST(Physics, OverlapDamBreakBirthsAndRemovals) {
+  const auto dir = scratch("dambreak-overlap");
+  ASSERT_EQ(run("run " + kCases + "/kleefsman-opt.yaml --out " + dir.string() +
+                    " --end-time 0.6 --set output.vtk_interval=0",
+                dir.string() + ".log"),
+            0)
+      << slurp(dir.string() + ".log");
+  const auto info = nlohmann::json::parse(slurp(dir / "run.json"));
+  const auto& o = info["overlap"];
+  EXPECT_GT(o["births"].get<long>(), 1000);
+  EXPECT_GT(o["removals"].get<long>(), 0);
+  // Bounded: never more fine water than the whole column holds at the fine spacing.
+  const double column = 1.228 * 1.0 * 0.55 / std::pow(0.02, 3);
+  EXPECT_LT(o["fine_particles"]["fluid_max"].get<double>(), column);
+  EXPECT_GT(o["fine_particles"]["fluid_max"].get<double>(), 0.1 * column);
+  EXPECT_LT(o["volume_drift"]["max_abs"].get<double>(), OVERLAP_DRIFT_BOUND);
+  EXPECT_FALSE(o["history"].empty());
 }

@@ -13,6 +13,7 @@ OverlapCoupling::OverlapCoupling(const Scene& scene, const Level& coarse)
       region_(scene.overlap->region),
       l_f_(scene.overlap->spacing),
       chi0_(scene.overlap->chi0),
+      clearance_(scene.overlap->birth_clearance),
       difference_gradient_(scene.overlap->gradient == "difference"),
       origin_(scene.tank.min) {
   const double eps = 1e-9;
@@ -120,9 +121,21 @@ int OverlapCoupling::birth(Level& fine) {
     const auto c = cellOf(p.pos[i]);
     if (c >= 0) occupied[std::size_t(c)] = 1;
   }
+  // A birth also needs clearance: no fine fluid particle nearer than clearance * l_f to the
+  // cell centre (a particle just across the cell's face would otherwise get a twin).
+  const double clear = clearance_ * l_f_;
   int n = 0;
+  const std::size_t before = p.size();
   for (std::size_t k = 0; k < centre_.size(); ++k) {
     if (!outer_[k] || occupied[k] || !(chi(k) > chi0_)) continue;
+    bool near = false;
+    if (clear > 0) {
+      fine.cells().forEachWithin(p.pos, centre_[k], clear, [&](std::int32_t j) {
+        near = near || (std::size_t(j) < before && p.kind[j] == Kind::Fluid);
+      });
+      for (std::size_t j = before; j < p.size() && !near; ++j) near = (p.pos[j] - centre_[k]).norm() < clear;
+    }
+    if (near) continue;
     p.add(centre_[k], Kind::Fluid, (1 - theta_) * u_[0][k] + theta_ * u_[1][k]);
     p.p.back() = pCell(k);
     ++n;

@@ -70,7 +70,7 @@ class OverlapCoupling : public StepHooks {
   }
   const Level& coarse_;
   Box region_;
-  double l_f_, chi0_;
+  double l_f_, chi0_, clearance_;
   bool difference_gradient_;
   Vec3 origin_;                      // the fine lattice's cell origin (tank min)
   std::array<long, 3> lo_{}, hi_{};  // integer cell range of the region

@@ -52,6 +52,7 @@ struct Overlap {
   int band_layers = 3;     ///< depth of the imaginary cells along the truncated faces, in cells
   double chi0 = 0.5;       ///< a cell is covered by coarse fluid when chi = V_cover/V_cell > chi0
   std::string gradient = "conservative";  ///< in imaginary cells: eq. (18), or (17) "difference"
+  double birth_clearance = 0.8;  ///< no birth within this many fine spacings of a fine particle
 };
 
 /// A scene after loading and validation: every value resolved, defaults filled in.

@@ -126,7 +126,10 @@ bool Simulation::step(double dt) {
     const auto nf = fine_->particles().count(Kind::Fluid);
     stats_.fine_fluid_max = std::max(stats_.fine_fluid_max, nf);
     const double drift = volumeDrift();
-    stats_.volume_drift_max = std::max(stats_.volume_drift_max, std::abs(drift));
+    // While only a trickle has entered the region the ratio means little: the maximum is
+    // taken once the region holds 5 % of the water.
+    if (coupling_->coarseVolumeInRegion() > 0.05 * initial_volume_)
+      stats_.volume_drift_max = std::max(stats_.volume_drift_max, std::abs(drift));
     if (stats_.history.empty() || time_ >= stats_.history.back()[0] + 0.01 - 1e-12)
       stats_.history.push_back({time_, double(nf), double(stats_.births), double(stats_.removals), drift});
   }
