@@ -20,8 +20,11 @@ struct HeightProbe {
 /// Numerical parameters the paper leaves open, with documented defaults (README, "Method").
 /// Radii are in units of the particle spacing of the level they apply to.
 struct Numerics {
-  double re_number_density = 2.1;  ///< kernel radius for n, surface detection, gradient, divergence
-  double re_laplacian = 2.1;       ///< kernel radius for the Laplacian (PPE and viscosity)
+  /// Kernel radius for n, surface detection, gradient, divergence. 2.5, not MLParticle's 2.1:
+  /// with the minimum gradient, 2.5 was the radius at which still water stayed quiet
+  /// (README, "Still water"); 2.4 and 2.1 let the lattice collapse.
+  double re_number_density = 2.5;
+  double re_laplacian = 2.5;       ///< kernel radius for the Laplacian (PPE and viscosity)
   double gamma = 0.01;             ///< weight of the number-density term in the PPE (9)
   double surface_threshold = 0.9;  ///< alpha / |F|0 in (11)
   double surface_density_ratio = 0.8;  ///< also surface when n < ratio * n0 (isolated particles)
@@ -35,9 +38,11 @@ struct Numerics {
   double max_speed = 20.0;   ///< m/s; a particle faster than this means the run diverged
   double probe_radius = 2.1;  ///< in spacings; Shepard mean of particle pressures for a probe
   int sort_interval = 20;     ///< steps between reorderings of the particles by cell
-  /// Pressure gradient: "conservative" (eq. 5 of the paper) or "minimum" (p_i replaced by
-  /// the neighbourhood's minimum, Koshizuka & Oka 1996).
-  std::string gradient = "conservative";
+  /// Pressure gradient: "minimum" (p_i replaced by the neighbourhood's minimum, Koshizuka &
+  /// Oka 1996), "conservative" (eq. 5 of the paper) or "difference" (eq. 4). Eq. (5) is a pair
+  /// repulsion 2P W(r)/r under which the cubic lattice has growing shear modes that the PPE
+  /// cannot see (mps/tools/lattice_stability.py): still water reached 2 m/s in 1 s.
+  std::string gradient = "minimum";
   /// Corrects the gradient of free-surface particles by the inverse moment matrix.
   bool surface_gradient_correction = false;
   /// Free-surface condition: "zero" (p = 0 on surface particles, the paper) or "virtual"
