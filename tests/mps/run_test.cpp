@@ -101,7 +101,7 @@ TEST(Cli, CheckPrintsTheResolvedScene) {
   const auto j = nlohmann::json::parse(slurp(dir / "out.json"));
   EXPECT_EQ(j["name"], "kleefsman-uni-coarse");
   EXPECT_DOUBLE_EQ(j["numerics"]["gamma"].get<double>(), 0.02);
-  EXPECT_DOUBLE_EQ(j["numerics"]["re_number_density"].get<double>(), 2.1);  // a default, resolved
+  EXPECT_DOUBLE_EQ(j["numerics"]["re_number_density"].get<double>(), 2.5);  // a default, resolved
   EXPECT_EQ(j["probes"]["pressure"].size(), 8u);
   EXPECT_EQ(j["probes"]["height"].size(), 4u);
 }
