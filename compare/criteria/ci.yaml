@@ -9,6 +9,10 @@
 # At that time the MPS P1 had a spike of 6.2x the measured peak and the still-water
 # stability was being worked on, so the P1 peak-magnitude bounds are deliberately loose;
 # the impact-window error and the timings carry the check.
+# Re-run at commit 774734a (new defaults: radius 2.5, minimum gradient), same day: all 16
+# pass, 126 s wall; P1 peak ratio 3.48, onset +0.0479 s, peak time +0.0430 s, window MAE
+# 0.531; H2 NMAE vs exp 0.0766, vs VOF 0.0735, arrival +0.0483 s; surface mean 0.0173 m,
+# p95 0.0453 m, depth 0.0208 m; fluid volume -0.12 %. The bounds were left as set.
 # RE-MEASURE AND RESET THEM WHEN THE NUMERICS CHANGE (run the test with KEEP_CI_TEST=1
 # and read <tmp>/report/metrics.json). Each line: measured value -> bound (margin).
 # Without OpenFOAM, tests/ci/ci_compare.sh drops the vof / vs_vof / surface lines.
