@@ -219,10 +219,16 @@ void Level::correct(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (parts_.kind[i] != Kind::Fluid) continue;
-    double ps = withRef && !std::isnan(pself_[i]) ? pself_[i] : parts_.p[i];
-    if (differenceGradient) ps = -ps;
-    const Vec3 g = minimumGradient ? ops::gradientMinimum(parts_.pos, parts_.p, ps, nl_, c_, i)
-                                   : ops::gradient(parts_.pos, parts_.p, ps, nl_, c_, i);
+    Vec3 g;
+    if (withRef && !std::isnan(pself_[i])) {
+      // A truncated boundary gives the value of the p_i slot of (5) itself: p_cell for (18),
+      // -p_cell for (17).
+      g = ops::gradient(parts_.pos, parts_.p, pself_[i], nl_, c_, i);
+    } else if (minimumGradient) {
+      g = ops::gradientMinimum(parts_.pos, parts_.p, parts_.p[i], nl_, c_, i);
+    } else {
+      g = ops::gradient(parts_.pos, parts_.p, differenceGradient ? -parts_.p[i] : parts_.p[i], nl_, c_, i);
+    }
     Vec3 grad = g;
     // On the free surface (p_i = 0) half the neighbourhood is missing and (5) gives about half
     // the gradient: the surface layer would sag onto the one below and set the water column
