@@ -17,4 +17,3 @@ output: {vtk_interval: 0.1}
 overlap:
   spacing: 0.025
   region: {min: [0.15, 0.0, 0.0], max: [0.45, 0.3, 0.3]}
-  gradient: difference

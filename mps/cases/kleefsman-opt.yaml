@@ -33,4 +33,3 @@ output: {vtk_interval: 0.02}
 overlap:
   spacing: 0.02
   region: {min: [0.0, 0.0, 0.0], max: [1.3, 1.0, 0.6]}
-  gradient: difference
