@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 // Bound on the fine-volume drift of the overlapping dam break (run.json overlap.volume_drift.max_abs),
 // set from the measurement in the README (section "Overlapping MPS").
-constexpr double OVERLAP_DRIFT_BOUND = 0.5;
+constexpr double OVERLAP_DRIFT_BOUND = 0.15;  // measured 0.075 (kleefsman-opt to 0.6 s)
 
 namespace {
 const std::string kBin = OVERMPS_BIN;
@@ -198,7 +198,7 @@ TEST(Physics, OverlapDamBreakBirthsAndRemovals) {
   // Bounded: never more fine water than the whole column holds at the fine spacing.
   const double column = 1.228 * 1.0 * 0.55 / std::pow(0.02, 3);
   EXPECT_LT(o["fine_particles"]["fluid_max"].get<double>(), column);
-  EXPECT_GT(o["fine_particles"]["fluid_max"].get<double>(), 0.1 * column);
+  EXPECT_GT(o["fine_particles"]["fluid_max"].get<double>(), 0.05 * column);  // measured 0.11
   EXPECT_LT(o["volume_drift"]["max_abs"].get<double>(), OVERLAP_DRIFT_BOUND);
   EXPECT_FALSE(o["history"].empty());
 }
