@@ -210,7 +210,7 @@ PpeStats Level::solvePressure(double dt) {
 
 void Level::correct(double dt) {
   const std::size_t n = parts_.size();
-  const bool withRef = hooks_ && hooks_->gradientReference(*this, pself_);
+  const bool withRef = hooks_ && hooks_->gradientReference(*this, pself_, gextra_);
   const double k = dt / phys_.density;
   const bool minimumGradient = num_.gradient == "minimum";
   const bool differenceGradient = num_.gradient == "difference";
@@ -223,7 +223,7 @@ void Level::correct(double dt) {
     if (withRef && !std::isnan(pself_[i])) {
       // A truncated boundary gives the value of the p_i slot of (5) itself: p_cell for (18),
       // -p_cell for (17).
-      g = ops::gradient(parts_.pos, parts_.p, pself_[i], nl_, c_, i);
+      g = ops::gradient(parts_.pos, parts_.p, pself_[i], nl_, c_, i) + gextra_[i];
     } else if (minimumGradient) {
       g = ops::gradientMinimum(parts_.pos, parts_.p, parts_.p[i], nl_, c_, i);
     } else {

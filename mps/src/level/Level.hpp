@@ -81,7 +81,7 @@ class Level {
   StepHooks* hooks_ = nullptr;
   std::vector<std::uint8_t> need_, unknown_;
   std::vector<double> div_, vweight_, vpressure_, pself_;
-  std::vector<Vec3> dv_;
+  std::vector<Vec3> dv_, gextra_;
   long steps_ = 0;
   PhaseTimes times_;
 };

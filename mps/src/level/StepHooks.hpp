@@ -1,6 +1,8 @@
 #pragma once
 #include <vector>
 
+#include "core/Types.hpp"
+
 namespace overmps {
 
 class Level;
@@ -18,8 +20,10 @@ class StepHooks {
   /// Returns false when no particle needs the correction.
   virtual bool ppeCorrection(const Level& level, std::vector<double>& weight,
                              std::vector<double>& p_cell) { return false; }
-  /// Eq. (18): per particle the pressure that replaces p_i in the gradient (NaN: keep p_i).
-  virtual bool gradientReference(const Level& level, std::vector<double>& p_self) { return false; }
+  /// Eq. (17)/(18): per particle the value of the p_i slot of (5) (NaN: the level's own
+  /// gradient), and a gradient term added to it (the missing part of a cut neighbourhood).
+  virtual bool gradientReference(const Level& level, std::vector<double>& p_self,
+                                 std::vector<Vec3>& extra) { return false; }
   /// After the pressure correction moved the particles.
   virtual void afterStep(Level& level, double dt) {}
 };

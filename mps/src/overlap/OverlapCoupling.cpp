@@ -15,6 +15,7 @@ OverlapCoupling::OverlapCoupling(const Scene& scene, const Level& coarse)
       chi0_(scene.overlap->chi0),
       clearance_(scene.overlap->birth_clearance),
       difference_gradient_(scene.overlap->gradient == "difference"),
+      virtual_at_centroid_(scene.overlap->virtual_neighbour == "centroid"),
       origin_(scene.tank.min) {
   const double eps = 1e-9;
   for (int a = 0; a < 3; ++a) {
@@ -153,6 +154,37 @@ void OverlapCoupling::afterSurface(Level& level) {
   }
 }
 
+double OverlapCoupling::coarsePressureAt(const Vec3& x) const {
+  const auto& parts = coarse_.particles();
+  const Kernel w{coarse_.constants().w_n.re};
+  double sw = 0, swp = 0;
+  coarse_.cells().forEachWithin(parts.pos, x, w.re, [&](std::int32_t j) {
+    if (parts.kind[j] == Kind::Dummy) return;
+    const double wj = w((parts.pos[j] - x).norm());
+    sw += wj;
+    swp += wj * parts.p[j];
+  });
+  return sw > 0 ? swp / sw : 0.0;
+}
+
+/// The missing part of particle i's neighbourhood under kernel w: its weight n0 - sum_j W_ij
+/// and its weighted centroid, offset delta = -sum_j r_ij W_ij / (n0 - sum_j W_ij) from x_i
+/// (a full lattice has sum_j r_ij W_ij = 0).
+static double missingPart(const Particles& p, const NeighborList& nl, const Kernel& w, double n0,
+                          std::size_t i, Vec3& delta) {
+  double n = 0;
+  Vec3 s = Vec3::Zero();
+  for (auto j : nl.of(i)) {
+    const Vec3 r = p.pos[j] - p.pos[i];
+    const double wj = w(r.norm());
+    n += wj;
+    s += wj * r;
+  }
+  const double m = n0 - n;
+  delta = m > 1e-9 * n0 ? Vec3(-s / m) : Vec3::Zero();
+  return std::max(0.0, m);
+}
+
 bool OverlapCoupling::ppeCorrection(const Level& level, std::vector<double>& weight,
                                     std::vector<double>& p_cell) {
   const auto& p = level.particles();
@@ -165,26 +197,42 @@ bool OverlapCoupling::ppeCorrection(const Level& level, std::vector<double>& wei
     if (p.kind[i] != Kind::Fluid || p.surface[i]) continue;
     const auto k = cellOf(p.pos[i]);
     if (k < 0) continue;
-    double n = 0;
-    for (auto j : nl.of(i)) n += c.w_lap((p.pos[j] - p.pos[i]).norm());
-    weight[i] = std::max(0.0, c.n0_lap - n);
-    p_cell[i] = pCell(std::size_t(k));
+    Vec3 delta;
+    weight[i] = missingPart(p, nl, c.w_lap, c.n0_lap, i, delta);
+    // (16) puts the virtual neighbour at the cell centre; at the centroid of the missing part
+    // of the kernel it makes the corrected Laplacian exact for a linear pressure.
+    p_cell[i] = virtual_at_centroid_ ? coarsePressureAt(p.pos[i] + delta) : pCell(std::size_t(k));
     any = true;
   }
   return any;
 }
 
-bool OverlapCoupling::gradientReference(const Level& level, std::vector<double>& p_self) {
+bool OverlapCoupling::gradientReference(const Level& level, std::vector<double>& p_self,
+                                        std::vector<Vec3>& extra) {
   const auto& p = level.particles();
+  const auto& nl = level.neighbors();
+  const auto& c = level.constants();
   p_self.assign(p.size(), std::numeric_limits<double>::quiet_NaN());
+  extra.assign(p.size(), Vec3::Zero());
   bool any = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     const auto k = cellOf(p.pos[i]);
     if (k < 0) continue;
-    // (18): p_j + p_cell; (17): p_j - p_cell, i.e. p_self = -p_cell in the conservative form.
-    p_self[i] = difference_gradient_ ? -pCell(std::size_t(k)) : pCell(std::size_t(k));
     any = true;
+    if (!virtual_at_centroid_) {
+      // (18): p_j + p_cell; (17): p_j - p_cell, i.e. p_self = -p_cell in the conservative form.
+      p_self[i] = difference_gradient_ ? -pCell(std::size_t(k)) : pCell(std::size_t(k));
+      continue;
+    }
+    // (4) over the neighbours present, plus the missing part as one virtual neighbour at its
+    // centroid carrying the coarse pressure there: first-order along the cut's normal.
+    p_self[i] = -p.p[i];
+    Vec3 delta;
+    const double m = missingPart(p, nl, c.w_n, c.n0, i, delta);
+    const double d2 = delta.squaredNorm();
+    if (m > 0 && d2 > 0)
+      extra[i] = LevelConstants::d / c.n0 * (coarsePressureAt(p.pos[i] + delta) - p.p[i]) / d2 * m * delta;
   }
   return any;
 }

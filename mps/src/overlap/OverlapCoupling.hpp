@@ -48,7 +48,10 @@ class OverlapCoupling : public StepHooks {
   void afterSurface(Level& level) override;
   bool ppeCorrection(const Level& level, std::vector<double>& weight,
                      std::vector<double>& p_cell) override;
-  bool gradientReference(const Level& level, std::vector<double>& p_self) override;
+  bool gradientReference(const Level& level, std::vector<double>& p_self,
+                         std::vector<Vec3>& extra) override;
+  /// Coarse pressure at x (Shepard mean of coarse fluid and wall particles within re).
+  double coarsePressureAt(const Vec3& x) const;
 
   /// Imaginary cell holding x (-1: none); the inflow/outflow cells are those with outer().
   std::int64_t cellOf(const Vec3& x) const;
@@ -72,6 +75,7 @@ class OverlapCoupling : public StepHooks {
   Box region_;
   double l_f_, chi0_, clearance_;
   bool difference_gradient_;
+  bool virtual_at_centroid_;
   Vec3 origin_;                      // the fine lattice's cell origin (tank min)
   std::array<long, 3> lo_{}, hi_{};  // integer cell range of the region
   std::vector<std::int32_t> band_;   // dense over the region's cells: index into centre_ or -1

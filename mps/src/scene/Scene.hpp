@@ -60,6 +60,11 @@ struct Overlap {
   /// paper's (18), p_j + p_cell, whose p_cell term pushes band particles out of the region:
   /// in still water it drained the region by 31 % in 0.3 s, (17) kept it within 3.2 %.
   std::string gradient = "difference";
+  /// Where (16)'s virtual neighbour takes the coarse pressure: "cell" (the cell centre, the
+  /// paper) or "centroid" (the weighted centroid of the missing part of the kernel, which
+  /// makes the corrected Laplacian exact for a linear pressure; the gradient then gets the
+  /// same virtual neighbour).
+  std::string virtual_neighbour = "cell";
   double birth_clearance = 0.8;  ///< no birth within this many fine spacings of a fine particle
 };
 
