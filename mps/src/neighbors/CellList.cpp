@@ -40,22 +40,11 @@ void CellList::bin(const std::vector<Vec3>& pos) {
 void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need,
                      NeighborList& out) const {
   const std::size_t n = pos.size();
-  const double rc2 = cutoff_ * cutoff_;
   out.start.assign(n + 1, 0);
   auto visit = [&](std::size_t i, auto&& emit) {
-    const auto& xi = pos[i];
-    const auto c = cellOf(xi);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int a = c[0] + dx, b = c[1] + dy, d = c[2] + dz;
-          if (a < 0 || b < 0 || d < 0 || a >= dims_[0] || b >= dims_[1] || d >= dims_[2]) continue;
-          const auto cell = linear(a, b, d);
-          for (auto k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
-            const auto j = sorted_[k];
-            if (std::size_t(j) != i && (pos[j] - xi).squaredNorm() < rc2) emit(j);
-          }
-        }
+    forEachWithin(pos, pos[i], cutoff_, [&](std::int32_t j) {
+      if (std::size_t(j) != i) emit(j);
+    });
   };
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
