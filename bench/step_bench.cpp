@@ -1,0 +1,106 @@
+// Cost of the parts of a step against particle count (issue 6): neighbour search, PPE
+// assembly, one PPE solve, one full step, for a still-water block of about N fluid particles
+// in its tank (walls and dummies included in the level). Run:
+//   cmake -S . -B build -DOVERMPS_BENCH=ON && cmake --build build --target overmps_bench
+//   build/bin/overmps_bench --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "pressure/MixedSourcePpe.hpp"
+#include "scene/Scene.hpp"
+#include "sim/Factory.hpp"
+
+using namespace overmps;
+
+namespace {
+/// A cube of water filling a tank of 2 x 1 x 1 (relative), about n fluid particles.
+Scene blockScene(long n) {
+  Scene s;
+  s.name = "bench";
+  const double l0 = std::cbrt(2.0 * 1.0 * 0.5 / double(n));
+  s.tank = {Vec3::Zero(), Vec3(2.0, 1.0, 1.0)};
+  s.fluid = {{Vec3::Zero(), Vec3(2.0, 1.0, 0.5)}};
+  s.spacing = l0;
+  s.end_time = 1;
+  s.max_dt = 0.2 * l0 / 3.0;
+  return s;
+}
+
+/// One prepared level per size, shared by the benchmarks (generation is not what is measured).
+Level& levelFor(long n) {
+  static std::map<long, std::unique_ptr<Level>> cache;
+  auto& l = cache[n];
+  if (!l) {
+    l = makeLevel(blockScene(n), blockScene(n).spacing, std::nullopt);
+    l->prepare();
+    l->step(blockScene(n).max_dt);  // a pressure field to warm-start from
+  }
+  return *l;
+}
+
+void setCounters(benchmark::State& st, const Level& l) {
+  st.counters["particles"] = double(l.particles().size());
+  st.counters["fluid"] = double(l.particles().count(Kind::Fluid));
+  st.counters["particles_per_s"] =
+      benchmark::Counter(double(l.particles().size()) * double(st.iterations()), benchmark::Counter::kIsRate);
+}
+}  // namespace
+
+static void NeighbourSearch(benchmark::State& st) {
+  Level& l = levelFor(st.range(0));
+  for (auto _ : st) l.rebuildNeighbors();
+  setCounters(st, l);
+}
+
+static void PpeAssembly(benchmark::State& st) {
+  Level& l = levelFor(st.range(0));
+  const auto& p = l.particles();
+  std::vector<std::uint8_t> unknown(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) unknown[i] = l.active()[i] && !p.surface[i];
+  std::vector<double> div(p.size(), 0.0);
+  const double dt = blockScene(st.range(0)).max_dt;
+  PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
+  MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 2000);
+  for (auto _ : st) ppe.assemble(pb);
+  st.counters["rows"] = double(ppe.matrix().rows());
+  setCounters(st, l);
+}
+
+static void PpeSolve(benchmark::State& st) {
+  Level& l = levelFor(st.range(0));
+  const auto& p = l.particles();
+  std::vector<std::uint8_t> unknown(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) unknown[i] = l.active()[i] && !p.surface[i];
+  // A source as after one gravity step: the divergence of g dt over the floor layer.
+  std::vector<double> div(p.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid && p.pos[i].z() < l.spacing()) div[i] = -9.8 * 1e-3 / l.spacing();
+  const double dt = blockScene(st.range(0)).max_dt;
+  PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
+  MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 5000);
+  int iterations = 0;
+  for (auto _ : st) {
+    st.PauseTiming();
+    std::vector<double> pressure(p.size(), 0.0);  // cold start: the worst case
+    st.ResumeTiming();
+    iterations = ppe.solve(pb, pressure).iterations;
+  }
+  st.counters["cg_iterations"] = iterations;
+  setCounters(st, l);
+}
+
+static void FullStep(benchmark::State& st) {
+  Level& l = levelFor(st.range(0));
+  const double dt = blockScene(st.range(0)).max_dt;
+  for (auto _ : st) l.step(dt);
+  setCounters(st, l);
+}
+
+BENCHMARK(NeighbourSearch)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(PpeAssembly)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(PpeSolve)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(FullStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
