@@ -56,6 +56,30 @@ std::map<std::string, std::vector<double>> readProbes(const fs::path& f) {
   }
   return cols;
 }
+
+/// Runs `overmps run mps/cases/SCENE --out <scratch>/NAME ARGS`; returns the output directory,
+/// or an empty path (and a failure quoting the log) when the run did not exit 0.
+fs::path runCase(const std::string& name, const std::string& scene, const std::string& args) {
+  const auto dir = scratch(name);
+  const int rc = run("run " + kCases + "/" + scene + " --out " + dir.string() + " " + args, dir.string() + ".log");
+  if (rc != 0) {
+    ADD_FAILURE() << scene << " exited " << rc << ":\n" << slurp(dir.string() + ".log");
+    return {};
+  }
+  return dir;
+}
+
+/// Mean of a probe column over the last `window` seconds of the run.
+double meanOfLast(const std::map<std::string, std::vector<double>>& probes, const std::string& name,
+                  double window) {
+  const auto& t = probes.at("time");
+  const auto& v = probes.at(name);
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] > t.back() - window) sum += v[k], ++n;
+  return n ? sum / n : NAN;
+}
 }  // namespace
 
 TEST(Cli, BadInputExitsTwoNamingFileLineKeyAndWritesNothing) {
@@ -109,20 +133,12 @@ TEST(Cli, CheckPrintsTheResolvedScene) {
 // Still water, 0.4 m deep at spacing 0.05, for 1 s: hydrostatic pressure at the floor probe,
 // water at rest, nothing through the walls.
 TEST(Physics, HydrostaticColumnStaysAtRest) {
-  const auto dir = scratch("hydrostatic");
-  ASSERT_EQ(run("run " + kCases + "/hydrostatic.yaml --out " + dir.string() + " --end-time 1.0", dir.string() + ".log"), 0)
-      << slurp(dir.string() + ".log");
+  const auto dir = runCase("hydrostatic", "hydrostatic.yaml", "--end-time 1.0");
+  ASSERT_FALSE(dir.empty());
   const auto info = nlohmann::json::parse(slurp(dir / "run.json"));
-  const auto probes = readProbes(dir / "probes.csv");
-  const auto& t = probes.at("time");
-  const auto& p = probes.at("floor");
   // Mean over the last 0.1 s (the PPE pressure is noisy step to step).
-  double sum = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] > t.back() - 0.1) sum += p[k], ++n;
   const double rgh = 1000.0 * 9.8 * (0.4 - 0.05);
-  EXPECT_NEAR(sum / n, rgh, 0.05 * rgh);
+  EXPECT_NEAR(meanOfLast(readProbes(dir / "probes.csv"), "floor", 0.1), rgh, 0.05 * rgh);
   // The issue asks for < 0.05 m/s; the solver measures 0.14 m/s (largest over the run, on a
   // few particles near the surface; README "Still water"). The bound guards that figure: the
   // paper's gradient (5) on this lattice reaches 2 m/s.
@@ -135,12 +151,8 @@ TEST(Physics, HydrostaticColumnStaysAtRest) {
 // The MARIN dam break at 0.04 m reaches the box: P1 rises (first exceeds 1 kPa) between
 // 0.35 and 0.50 s (the experiment: 0.394 s).
 TEST(Physics, DamBreakReachesTheBoxOnTime) {
-  const auto dir = scratch("dambreak");
-  ASSERT_EQ(run("run " + kCases + "/kleefsman-uni-coarse.yaml --out " + dir.string() +
-                    " --end-time 0.5 --set output.vtk_interval=0",
-                dir.string() + ".log"),
-            0)
-      << slurp(dir.string() + ".log");
+  const auto dir = runCase("dambreak", "kleefsman-uni-coarse.yaml", "--end-time 0.5 --set output.vtk_interval=0");
+  ASSERT_FALSE(dir.empty());
   const auto probes = readProbes(dir / "probes.csv");
   const auto& t = probes.at("time");
   const auto& p1 = probes.at("P1");
@@ -160,37 +172,24 @@ TEST(Physics, DamBreakReachesTheBoxOnTime) {
 // step to step and the fine layers lose their order). Run it with
 // `build/bin/mps_run_test --gtest_also_run_disabled_tests --gtest_filter=*Overlap*`.
 TEST(Physics, DISABLED_OverlapRegionInStillWaterStaysFull) {
-  const auto dir = scratch("hydrostatic-overlap");
-  ASSERT_EQ(run("run " + kCases + "/hydrostatic-overlap.yaml --out " + dir.string() + " --end-time 1.0",
-                dir.string() + ".log"),
-            0)
-      << slurp(dir.string() + ".log");
+  const auto dir = runCase("hydrostatic-overlap", "hydrostatic-overlap.yaml", "--end-time 1.0");
+  ASSERT_FALSE(dir.empty());
   const auto info = nlohmann::json::parse(slurp(dir / "run.json"));
   const double expected = 0.3 * 0.3 * 0.3 / std::pow(0.025, 3);  // region fully under water
   for (const auto& h : info["overlap"]["history"]) {
     EXPECT_NEAR(h[1].get<double>(), expected, 0.03 * expected) << "t = " << h[0];
   }
-  const auto probes = readProbes(dir / "probes.csv");
-  const auto& t = probes.at("time");
-  const auto& p = probes.at("floor");  // (0.3, 0.15, 0.05): inside the region, a fine value
-  double sum = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] > t.back() - 0.1) sum += p[k], ++n;
+  // The floor probe (0.3, 0.15, 0.05) lies inside the region: a fine value.
   const double rgh = 1000.0 * 9.8 * (0.4 - 0.05);
-  EXPECT_NEAR(sum / n, rgh, 0.05 * rgh);
+  EXPECT_NEAR(meanOfLast(readProbes(dir / "probes.csv"), "floor", 0.1), rgh, 0.05 * rgh);
   EXPECT_EQ(info["penetrations"]["max"].get<int>(), 0);
 }
 
 // The dam break through the region (issue 5): fine particles are born on the inflow side and
 // removed where they leave; counts and the volume drift are logged and bounded.
 TEST(Physics, OverlapDamBreakBirthsAndRemovals) {
-  const auto dir = scratch("dambreak-overlap");
-  ASSERT_EQ(run("run " + kCases + "/kleefsman-opt.yaml --out " + dir.string() +
-                    " --end-time 0.6 --set output.vtk_interval=0",
-                dir.string() + ".log"),
-            0)
-      << slurp(dir.string() + ".log");
+  const auto dir = runCase("dambreak-overlap", "kleefsman-opt.yaml", "--end-time 0.6 --set output.vtk_interval=0");
+  ASSERT_FALSE(dir.empty());
   const auto info = nlohmann::json::parse(slurp(dir / "run.json"));
   const auto& o = info["overlap"];
   EXPECT_GT(o["births"].get<long>(), 1000);
