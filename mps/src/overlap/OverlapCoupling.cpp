@@ -16,7 +16,9 @@ OverlapCoupling::OverlapCoupling(const Scene& scene, const Level& coarse)
       clearance_(scene.overlap->birth_clearance),
       difference_gradient_(scene.overlap->gradient == "difference"),
       virtual_at_centroid_(scene.overlap->virtual_neighbour == "centroid"),
-      origin_(scene.tank.min) {
+      origin_(scene.tank.min),
+      rho_g_(scene.density * scene.gravity),
+      hydrostatic_sampling_(scene.overlap->hydrostatic_sampling) {
   const double eps = 1e-9;
   for (int a = 0; a < 3; ++a) {
     lo_[a] = long(std::ceil((region_.min[a] - origin_[a]) / l_f_ - eps));
@@ -95,7 +97,7 @@ void OverlapCoupling::sampleCoarse(int s) {
       if (parts.kind[j] == Kind::Dummy) return;
       const double wj = w((parts.pos[j] - c).norm());
       sw += wj;
-      swp += wj * parts.p[j];
+      swp += wj * (parts.p[j] + hydrostatic(parts.p[j], c - parts.pos[j]));
       if (parts.kind[j] == Kind::Fluid) swu += wj, su += wj * parts.vel[j];
     });
     p_[s][k] = sw > 0 ? swp / sw : 0.0;
@@ -162,7 +164,7 @@ double OverlapCoupling::coarsePressureAt(const Vec3& x) const {
     if (parts.kind[j] == Kind::Dummy) return;
     const double wj = w((parts.pos[j] - x).norm());
     sw += wj;
-    swp += wj * parts.p[j];
+    swp += wj * (parts.p[j] + hydrostatic(parts.p[j], x - parts.pos[j]));
   });
   return sw > 0 ? swp / sw : 0.0;
 }

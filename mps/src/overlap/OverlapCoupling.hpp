@@ -84,6 +84,14 @@ class OverlapCoupling : public StepHooks {
   std::array<std::vector<double>, 2> p_, chi_;
   std::array<std::vector<Vec3>, 2> u_;
   double theta_ = 1.0;
+  Vec3 rho_g_;
+  bool hydrostatic_sampling_;
+  /// Hydrostatic change of pressure from a wet sample to a point offset d from it,
+  /// rho g.d, so that a Shepard mean over a kernel does not read the pressure at the
+  /// samples' centroid (near the floor that is higher up, a few hundred Pa too low).
+  double hydrostatic(double p_sample, const Vec3& d) const {
+    return hydrostatic_sampling_ && p_sample > 0 ? rho_g_.dot(d) : 0.0;
+  }
 };
 
 }  // namespace overmps

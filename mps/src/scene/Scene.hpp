@@ -65,7 +65,9 @@ struct Overlap {
   /// makes the corrected Laplacian exact for a linear pressure; the gradient then gets the
   /// same virtual neighbour).
   std::string virtual_neighbour = "cell";
-  double birth_clearance = 0.8;  ///< no birth within this many fine spacings of a fine particle
+  double birth_clearance = 0.8;
+  /// Coarse pressures sampled at a point are moved there hydrostatically (rho g.d) first.
+  bool hydrostatic_sampling = true;  ///< no birth within this many fine spacings of a fine particle
 };
 
 /// A scene after loading and validation: every value resolved, defaults filled in.

@@ -49,7 +49,8 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
     j["overlap"] = {{"spacing", s.overlap->spacing},      {"region", box(s.overlap->region)},
                     {"band_layers", s.overlap->band_layers}, {"chi0", s.overlap->chi0},
                     {"gradient", s.overlap->gradient}, {"birth_clearance", s.overlap->birth_clearance},
-                    {"virtual_neighbour", s.overlap->virtual_neighbour}};
+                    {"virtual_neighbour", s.overlap->virtual_neighbour},
+                    {"hydrostatic_sampling", s.overlap->hydrostatic_sampling}};
   return j;
 }
 

@@ -376,7 +376,7 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   if (const auto& num = root["numerics"]) readNumerics(r, num, s.numerics);
 
   if (const auto& ov = root["overlap"]) {
-    r.checkKeys(ov, "overlap", {"spacing", "region", "band_layers", "chi0", "gradient", "birth_clearance", "virtual_neighbour"});
+    r.checkKeys(ov, "overlap", {"spacing", "region", "band_layers", "chi0", "gradient", "birth_clearance", "virtual_neighbour", "hydrostatic_sampling"});
     r.require(ov, "overlap", "spacing");
     r.require(ov, "overlap", "region");
     Overlap o;
@@ -384,6 +384,8 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
     o.region = r.box(ov["region"], "overlap.region");
     if (ov["band_layers"]) o.band_layers = r.integer(ov["band_layers"], "overlap.band_layers", 1, 10);
     if (ov["chi0"]) o.chi0 = r.positive(ov["chi0"], "overlap.chi0");
+    if (ov["hydrostatic_sampling"])
+      o.hydrostatic_sampling = r.boolean(ov["hydrostatic_sampling"], "overlap.hydrostatic_sampling");
     if (ov["virtual_neighbour"]) {
       o.virtual_neighbour = r.string(ov["virtual_neighbour"], "overlap.virtual_neighbour");
       if (o.virtual_neighbour != "cell" && o.virtual_neighbour != "centroid")
