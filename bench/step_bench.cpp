@@ -41,6 +41,14 @@ Level& levelFor(long n) {
   return *l;
 }
 
+/// The PPE unknowns of a level: particles with a row that are not on the free surface.
+std::vector<std::uint8_t> unknowns(const Level& l) {
+  const auto& p = l.particles();
+  std::vector<std::uint8_t> u(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) u[i] = l.active()[i] && !p.surface[i];
+  return u;
+}
+
 void setCounters(benchmark::State& st, const Level& l) {
   st.counters["particles"] = double(l.particles().size());
   st.counters["fluid"] = double(l.particles().count(Kind::Fluid));
@@ -58,8 +66,7 @@ static void NeighbourSearch(benchmark::State& st) {
 static void PpeAssembly(benchmark::State& st) {
   Level& l = levelFor(st.range(0));
   const auto& p = l.particles();
-  std::vector<std::uint8_t> unknown(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) unknown[i] = l.active()[i] && !p.surface[i];
+  const auto unknown = unknowns(l);
   std::vector<double> div(p.size(), 0.0);
   const double dt = blockScene(st.range(0)).max_dt;
   PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
@@ -72,8 +79,7 @@ static void PpeAssembly(benchmark::State& st) {
 static void PpeSolve(benchmark::State& st) {
   Level& l = levelFor(st.range(0));
   const auto& p = l.particles();
-  std::vector<std::uint8_t> unknown(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) unknown[i] = l.active()[i] && !p.surface[i];
+  const auto unknown = unknowns(l);
   // A source as after one gravity step: the divergence of g dt over the floor layer.
   std::vector<double> div(p.size(), 0.0);
   for (std::size_t i = 0; i < p.size(); ++i)

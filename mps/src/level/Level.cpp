@@ -47,10 +47,8 @@ void Level::rebuildNeighbors() {
     if (!wall[i] || !need_[i]) continue;
     bool wet = false;
     for (auto j : nl_.of(i)) wet = wet || fluid[j];
-    if (!wet) {
-      need_[i] = 0;
-      // Keep the row storage but make it empty: later loops skip rows with need_ == 0.
-    }
+    // A dry wall keeps its (unused) row; every later loop skips particles with need_ == 0.
+    if (!wet) need_[i] = 0;
   }
 }
 
@@ -158,32 +156,14 @@ PpeStats Level::solvePressure(double dt) {
   const std::size_t n = parts_.size();
   unknown_.assign(n, 0);
   div_.assign(n, 0.0);
-  const bool virtualSurface = num_.surface_pressure == "virtual";
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!need_[i]) continue;
-    if (parts_.surface[i] && !(virtualSurface && parts_.kind[i] == Kind::Fluid)) continue;
+    if (!need_[i] || parts_.surface[i]) continue;
     unknown_[i] = 1;
     div_[i] = ops::divergence(parts_.pos, parts_.vel, nl_, c_, i);
   }
   PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, div_};
-  bool withVirtual = false;
-  if (virtualSurface) {
-    // The part of a fluid particle's neighbourhood that is missing (air) is a virtual
-    // neighbour at p = 0: weight n0_lap - sum_j W_lap over the particles it has.
-    vweight_.assign(n, 0.0);
-    vpressure_.assign(n, 0.0);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!unknown_[i] || parts_.kind[i] != Kind::Fluid) continue;
-      double nl = 0;
-      for (auto j : nl_.of(i)) nl += c_.w_lap((parts_.pos[j] - parts_.pos[i]).norm());
-      vweight_[i] = std::max(0.0, c_.n0_lap - nl);
-    }
-    withVirtual = true;
-  }
-  if (hooks_ && hooks_->ppeCorrection(*this, vweight_, vpressure_)) withVirtual = true;
-  if (withVirtual) {
+  if (hooks_ && hooks_->ppeCorrection(*this, vweight_, vpressure_)) {
     pb.virtual_weight = &vweight_;
     pb.virtual_pressure = &vpressure_;
   }
@@ -214,7 +194,6 @@ void Level::correct(double dt) {
   const double k = dt / phys_.density;
   const bool minimumGradient = num_.gradient == "minimum";
   const bool differenceGradient = num_.gradient == "difference";
-  const bool correctSurface = num_.surface_gradient_correction;
   dv_.assign(n, Vec3::Zero());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -229,15 +208,7 @@ void Level::correct(double dt) {
     } else {
       g = ops::gradient(parts_.pos, parts_.p, differenceGradient ? -parts_.p[i] : parts_.p[i], nl_, c_, i);
     }
-    Vec3 grad = g;
-    // On the free surface (p_i = 0) half the neighbourhood is missing and (5) gives about half
-    // the gradient: the surface layer would sag onto the one below and set the water column
-    // oscillating. The moment matrix restores the full gradient there.
-    if (correctSurface && parts_.surface[i]) {
-      const Eigen::Matrix3d m = ops::momentMatrix(parts_.pos, nl_, c_, i);
-      if (m.determinant() > 0.1) grad = m.inverse() * g;
-    }
-    dv_[i] = -k * grad;
+    dv_[i] = -k * g;
   }
   // Applied after all gradients are known: they read the neighbours' positions.
 #pragma omp parallel for schedule(static)

@@ -1,7 +1,6 @@
 #pragma once
 // The particle interaction models of section 2 of the paper, for one particle i.
 // Each takes the level's constants; sums run over the neighbour row of i (j != i).
-#include <Eigen/Dense>
 #include <algorithm>
 #include <vector>
 
@@ -82,21 +81,6 @@ inline Vec3 gradientMinimum(const std::vector<Vec3>& x, const std::vector<double
     s += (p[j] - pmin) / r2 * c.w_n(std::sqrt(r2)) * r;
   }
   return LevelConstants::d / c.n0 * s;
-}
-
-/// Moment matrix of the neighbourhood, M_i = d/n0 sum_j (r_ij r_ij^T) / |r_ij|^2 W(|r_ij|);
-/// the identity on a full lattice. Its inverse corrects a gradient to first order where the
-/// neighbourhood is truncated (Randles & Libersky 1996; Khayyer & Gotoh 2011 for MPS).
-inline Eigen::Matrix3d momentMatrix(const std::vector<Vec3>& x, const NeighborList& nl,
-                                    const LevelConstants& c, std::size_t i) {
-  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-  for (auto j : nl.of(i)) {
-    const Vec3 r = x[j] - x[i];
-    const double r2 = r.squaredNorm();
-    if (r2 <= 0) continue;
-    m += (r * r.transpose()) * (c.w_n(std::sqrt(r2)) / r2);
-  }
-  return LevelConstants::d / c.n0 * m;
 }
 
 /// Asymmetry vector of the neighbourhood, eq. (10):

@@ -22,8 +22,8 @@ class ProbeSampler {
   ProbeSampler(const Scene& scene);
   std::vector<std::string> names() const;
   std::size_t size() const { return pressure_.size() + height_.size(); }
-  /// Values in names() order; `levels` are tried finest first: a probe reads the first level
-  /// whose `covers` says the point is in its domain (the coarse level covers everything).
+  /// Values in names() order. levels[0] is the coarse level, levels[1] (if any) the fine one:
+  /// a probe in the overlap region reads the fine level (see sample()).
   void sample(const std::vector<const Level*>& levels, std::vector<double>& out) const;
   double pressureAt(const Level& level, const Vec3& x) const;
   /// Only fluid particles with zmin <= z < zmax count.

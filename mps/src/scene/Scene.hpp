@@ -43,11 +43,6 @@ struct Numerics {
   /// repulsion 2P W(r)/r under which the cubic lattice has growing shear modes that the PPE
   /// cannot see (mps/tools/lattice_stability.py): still water reached 2 m/s in 1 s.
   std::string gradient = "minimum";
-  /// Corrects the gradient of free-surface particles by the inverse moment matrix.
-  bool surface_gradient_correction = false;
-  /// Free-surface condition: "zero" (p = 0 on surface particles, the paper) or "virtual"
-  /// (every fluid particle solved; the missing part of its neighbourhood is air at p = 0).
-  std::string surface_pressure = "zero";
 };
 
 /// A region of interest with finer particles (section 3 of the paper).

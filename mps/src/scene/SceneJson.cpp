@@ -42,9 +42,7 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
                    {"max_speed", n.max_speed},
                    {"probe_radius", n.probe_radius},
                    {"sort_interval", n.sort_interval},
-                   {"gradient", n.gradient},
-                   {"surface_gradient_correction", n.surface_gradient_correction},
-                   {"surface_pressure", n.surface_pressure}};
+                   {"gradient", n.gradient}};
   if (s.overlap)
     j["overlap"] = {{"spacing", s.overlap->spacing},      {"region", box(s.overlap->region)},
                     {"band_layers", s.overlap->band_layers}, {"chi0", s.overlap->chi0},

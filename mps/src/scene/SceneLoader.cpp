@@ -138,7 +138,7 @@ class Reader {
 };
 
 /// Applies one `key.path=value` override to the tree; value is parsed as YAML.
-void applyOverride(YAML::Node root, const std::string& spec, const std::string& file) {
+void applyOverride(YAML::Node root, const std::string& spec) {
   auto eq = spec.find('=');
   if (eq == std::string::npos || eq == 0)
     throw SceneError("--set", 0, spec, "expected key.path=value");
@@ -176,7 +176,6 @@ void applyOverride(YAML::Node root, const std::string& spec, const std::string& 
   } else {
     node[parts.back()] = value;
   }
-  (void)file;
 }
 
 void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
@@ -185,7 +184,7 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
               {"re_number_density", "re_laplacian", "gamma", "surface_threshold",
                "surface_density_ratio", "ppe_tolerance", "ppe_max_iterations", "compressibility",
                "collision_distance", "restitution", "wall_layers", "clamp_negative_pressure",
-               "max_speed", "probe_radius", "sort_interval", "gradient", "surface_gradient_correction", "surface_pressure"});
+               "max_speed", "probe_radius", "sort_interval", "gradient"});
   auto get = [&](const char* key, double& v, auto check) {
     if (n[key]) v = (r.*check)(n[key], k + "." + key);
   };
@@ -206,17 +205,10 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   if (n["sort_interval"]) num.sort_interval = r.integer(n["sort_interval"], k + ".sort_interval", 0, 1000000);
   if (n["clamp_negative_pressure"])
     num.clamp_negative_pressure = r.boolean(n["clamp_negative_pressure"], k + ".clamp_negative_pressure");
-  if (n["surface_gradient_correction"])
-    num.surface_gradient_correction = r.boolean(n["surface_gradient_correction"], k + ".surface_gradient_correction");
-  if (n["surface_pressure"]) {
-    num.surface_pressure = r.string(n["surface_pressure"], k + ".surface_pressure");
-    if (num.surface_pressure != "zero" && num.surface_pressure != "virtual")
-      r.fail(n["surface_pressure"], k + ".surface_pressure", "must be 'zero' or 'virtual'");
-  }
   if (n["gradient"]) {
     num.gradient = r.string(n["gradient"], k + ".gradient");
     if (num.gradient != "conservative" && num.gradient != "minimum" && num.gradient != "difference")
-      r.fail(n["gradient"], k + ".gradient", "must be 'conservative' or 'minimum'");
+      r.fail(n["gradient"], k + ".gradient", "must be 'minimum', 'conservative' or 'difference'");
   }
   if (num.gamma > 1) r.fail(n["gamma"], k + ".gamma", "must lie in [0, 1]");
   if (num.re_number_density < 1.0 || num.re_laplacian < 1.0)
@@ -289,7 +281,7 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   Reader r(file);
   if (!root.IsDefined() || root.IsNull()) throw SceneError(file, 0, "", "the scene is empty");
   if (!root.IsMap()) r.fail(root, "", "a scene is a mapping of keys");
-  for (const auto& o : overrides) applyOverride(root, o, file);
+  for (const auto& o : overrides) applyOverride(root, o);
 
   r.checkKeys(root, "",
               {"name", "physics", "geometry", "fluid", "resolution", "time", "probes", "output",
