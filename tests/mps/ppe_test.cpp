@@ -91,3 +91,44 @@ TEST(MixedSourcePpe, SolvesForThePressureOfAKnownSource) {
   const auto st2 = probe.solve(pb, p);
   EXPECT_LE(st2.iterations, 1);
 }
+
+TEST(MixedSourcePpe, PrescribedNeighboursAreDirichletValues) {
+  // The two outer layers carry a prescribed linear pressure (the buffer band of an overlap
+  // region); the 4^3 inner particles have full neighbourhoods (r_e = 2.1 l0), no source. The
+  // discrete Laplacian of a linear field vanishes on a full lattice, so the solve must return
+  // the same linear field inside; with the outer layers as free surface (p = 0) it cannot.
+  Block b;
+  const auto lin = [](const Vec3& x) { return 1000.0 + 2000.0 * x.x() - 5000.0 * x.z(); };
+  std::vector<std::uint8_t> unknown(b.parts.size(), 0), fixed(b.parts.size(), 0);
+  for (std::size_t i = 0; i < b.parts.size(); ++i) {
+    const auto& x = b.parts.pos[i];
+    const bool inner = (x.array() > 0.09).all() && (x.array() < 0.26).all();
+    unknown[i] = inner;
+    fixed[i] = !inner;
+    b.parts.surface[i] = 0;
+    b.parts.p[i] = inner ? 0.0 : lin(x);
+  }
+  std::vector<double> div(b.parts.size(), 0.0);
+  MixedSourcePpe ppe(0.0, 0.0, 1e-12, 5000);
+  PpeProblem pb{b.parts, b.nl, b.c, 1e-3, 1000.0, unknown, div};
+  pb.fixed = &fixed;
+  std::vector<double> p = b.parts.p;
+  EXPECT_TRUE(ppe.solve(pb, p).converged);
+  int inner = 0;
+  for (std::size_t i = 0; i < b.parts.size(); ++i) {
+    if (!unknown[i]) {
+      EXPECT_EQ(p[i], b.parts.p[i]) << "a prescribed value was overwritten";
+      continue;
+    }
+    EXPECT_NEAR(p[i], lin(b.parts.pos[i]), 1e-6) << i;
+    ++inner;
+  }
+  EXPECT_EQ(inner, 4 * 4 * 4);
+  // Without the prescribed values the same rows see p = 0 around them.
+  for (std::size_t i = 0; i < b.parts.size(); ++i) b.parts.surface[i] = !unknown[i];
+  PpeProblem free{b.parts, b.nl, b.c, 1e-3, 1000.0, unknown, div};
+  std::vector<double> q(b.parts.size(), 0.0);
+  ppe.solve(free, q);
+  for (std::size_t i = 0; i < b.parts.size(); ++i)
+    if (unknown[i]) EXPECT_NEAR(q[i], 0.0, 1e-6);
+}

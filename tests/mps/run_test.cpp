@@ -165,13 +165,11 @@ TEST(Physics, DamBreakReachesTheBoxOnTime) {
 }
 
 // Still water with a fine region in the middle of the tank (issue 5): the region stays full of
-// fine particles (within 3 % of its water volume / l_f^3), the fine pressure hydrostatic,
-// no fine particle in a wall.
-// DISABLED: issue 5's acceptance check, which the overlap does not pass yet (README,
-// "Overlapping MPS": the count holds within 3.2 % over 0.3 s, but the fine pressure swings
-// step to step and the fine layers lose their order). Run it with
-// `build/bin/mps_run_test --gtest_also_run_disabled_tests --gtest_filter=*Overlap*`.
-TEST(Physics, DISABLED_OverlapRegionInStillWaterStaysFull) {
+// fine particles (within 3 % of its water volume / l_f^3), the fine pressure hydrostatic
+// (within 5 % of rho g h), no fine particle in a wall. The paper's band, (16)-(18), fails it
+// (`--set overlap.band=paper`: floor 3 121 +- 2 445 Pa, diverged at 0.32 s with max_dt 1e-3);
+// the buffer band (the default) measured 3 286 +- 10 Pa against 3 430, the count exact.
+TEST(Physics, OverlapRegionInStillWaterStaysFull) {
   const auto dir = runCase("hydrostatic-overlap", "hydrostatic-overlap.yaml", "--end-time 1.0");
   ASSERT_FALSE(dir.empty());
   const auto info = nlohmann::json::parse(slurp(dir / "run.json"));

@@ -167,10 +167,17 @@ PpeStats Level::solvePressure(double dt) {
     pb.virtual_weight = &vweight_;
     pb.virtual_pressure = &vpressure_;
   }
+  has_fixed_ = hooks_ && hooks_->prescribedPressure(*this, fixed_, vpressure_);
+  if (has_fixed_) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (fixed_[i]) unknown_[i] = 0, parts_.p[i] = vpressure_[i];
+    pb.fixed = &fixed_;
+  }
   PpeStats st = pressure_->solve(pb, parts_.p);
   const bool clamp = num_.clamp_negative_pressure;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (has_fixed_ && fixed_[i]) continue;
     if (!unknown_[i]) parts_.p[i] = 0.0;
     else if (clamp && parts_.p[i] < 0) parts_.p[i] = 0.0;
   }
@@ -198,6 +205,7 @@ void Level::correct(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (parts_.kind[i] != Kind::Fluid) continue;
+    if (has_fixed_ && fixed_[i]) continue;  // moved by the hook, not by this level's pressure
     Vec3 g;
     if (withRef && !std::isnan(pself_[i])) {
       // A truncated boundary gives the value of the p_i slot of (5) itself: p_cell for (18),

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "core/Types.hpp"
@@ -24,6 +25,11 @@ class StepHooks {
   /// gradient), and a gradient term added to it (the missing part of a cut neighbourhood).
   virtual bool gradientReference(const Level& level, std::vector<double>& p_self,
                                  std::vector<Vec3>& extra) { return false; }
+  /// Particles whose pressure is prescribed this step (a Dirichlet value for their
+  /// neighbours' PPE rows, not an unknown) and that the pressure correction leaves alone
+  /// when they are fluid: their motion is the hook's. Returns false when there are none.
+  virtual bool prescribedPressure(const Level& level, std::vector<std::uint8_t>& fixed,
+                                  std::vector<double>& value) { return false; }
   /// After the pressure correction moved the particles.
   virtual void afterStep(Level& level, double dt) {}
 };

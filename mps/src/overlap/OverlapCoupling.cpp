@@ -16,6 +16,8 @@ OverlapCoupling::OverlapCoupling(const Scene& scene, const Level& coarse)
       clearance_(scene.overlap->birth_clearance),
       difference_gradient_(scene.overlap->gradient == "difference"),
       virtual_at_centroid_(scene.overlap->virtual_neighbour == "centroid"),
+      buffer_(scene.overlap->band == "buffer"),
+      depth_(scene.overlap->band_layers * scene.overlap->spacing),
       origin_(scene.tank.min),
       rho_g_(scene.density * scene.gravity),
       hydrostatic_sampling_(scene.overlap->hydrostatic_sampling) {
@@ -30,10 +32,11 @@ OverlapCoupling::OverlapCoupling(const Scene& scene, const Level& coarse)
     if (region_.min[a] > scene.tank.min[a] + eps) faces.emplace_back(a, region_.min[a]);
     if (region_.max[a] < scene.tank.max[a] - eps) faces.emplace_back(a, region_.max[a]);
   }
+  faces_ = faces;
   GeometrySpec g{scene.tank, scene.open_top, scene.obstacles, {}, l_f_, 0, {}};
   const long nx = hi_[0] - lo_[0], ny = hi_[1] - lo_[1], nz = hi_[2] - lo_[2];
   band_.assign(std::size_t(std::max(0L, nx * ny * nz)), -1);
-  const double depth = scene.overlap->band_layers * l_f_;
+  const double depth = depth_;
   for (long k = 0; k < nz; ++k)
     for (long j = 0; j < ny; ++j)
       for (long i = 0; i < nx; ++i) {
@@ -146,14 +149,64 @@ int OverlapCoupling::birth(Level& fine) {
   return n;
 }
 
+/// Buffer band: a fluid particle that started the step at x^n = r* - dt u* in a covered cell
+/// k moves with that cell's coarse velocity instead: u = u_k, r = x^n + dt u_k.
+void OverlapCoupling::afterNeighbors(Level& level, double dt) {
+  if (!buffer_) return;
+  auto& p = level.particles();
+  moved_.assign(p.size(), -1);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    const Vec3 start = p.pos[i] - dt * p.vel[i];
+    const auto k = cellOf(start);
+    if (k < 0 || !(chi(std::size_t(k)) > chi0_)) continue;
+    p.vel[i] = (1 - theta_) * u_[0][std::size_t(k)] + theta_ * u_[1][std::size_t(k)];
+    p.pos[i] = start + dt * p.vel[i];
+    moved_[i] = std::int32_t(k);
+  }
+}
+
 void OverlapCoupling::afterSurface(Level& level) {
   auto& p = level.particles();
   const auto& active = level.active();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!active[i] || p.kind[i] == Kind::Dummy) continue;
+    if (buffer_ && moved_[i] >= 0) {
+      p.surface[i] = 0;
+      continue;
+    }
     const auto c = cellOf(p.pos[i]);
     if (c >= 0) p.surface[i] = !(chi(std::size_t(c)) > chi0_);
   }
+}
+
+bool OverlapCoupling::prescribedPressure(const Level& level, std::vector<std::uint8_t>& fixed,
+                                         std::vector<double>& value) {
+  if (!buffer_) return false;
+  const auto& p = level.particles();
+  const auto& active = level.active();
+  fixed.assign(p.size(), 0);
+  value.assign(p.size(), 0.0);
+  bool any = false;
+#pragma omp parallel for schedule(static) reduction(|| : any)
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == Kind::Fluid && moved_[i] >= 0) {
+      const auto k = std::size_t(moved_[i]);
+      const double pc = pCell(k);
+      value[i] = std::max(0.0, pc + hydrostatic(pc, p.pos[i] - centre_[k]));
+      fixed[i] = 1;
+      any = true;
+    } else if (p.kind[i] == Kind::Wall && active[i]) {
+      // A fine wall within the band's depth of a truncated face misses the fluid beyond it.
+      bool near = false;
+      for (const auto& [a, x] : faces_) near = near || std::abs(p.pos[i][a] - x) < depth_;
+      if (!near) continue;
+      value[i] = std::max(0.0, coarsePressureAt(p.pos[i]));
+      fixed[i] = 1;
+      any = true;
+    }
+  }
+  return any;
 }
 
 double OverlapCoupling::coarsePressureAt(const Vec3& x) const {
@@ -189,6 +242,7 @@ static double missingPart(const Particles& p, const NeighborList& nl, const Kern
 
 bool OverlapCoupling::ppeCorrection(const Level& level, std::vector<double>& weight,
                                     std::vector<double>& p_cell) {
+  if (buffer_) return false;
   const auto& p = level.particles();
   const auto& nl = level.neighbors();
   const auto& c = level.constants();
@@ -211,6 +265,7 @@ bool OverlapCoupling::ppeCorrection(const Level& level, std::vector<double>& wei
 
 bool OverlapCoupling::gradientReference(const Level& level, std::vector<double>& p_self,
                                         std::vector<Vec3>& extra) {
+  if (buffer_) return false;
   const auto& p = level.particles();
   const auto& nl = level.neighbors();
   const auto& c = level.constants();

@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "level/Level.hpp"
@@ -24,6 +25,13 @@ namespace overmps {
 /// by coarse fluid (chi = V_cover / V_cell > chi_0, eqs. (12)-(15)) gets a fine particle at its
 /// centre with the coarse velocity interpolated there; after it, a fine fluid particle that
 /// has left the region is removed. The coarse level never sees the fine one.
+///
+/// With `band: buffer` (the default, chosen by measurement) a fine fluid particle that starts
+/// a step in a covered imaginary cell is not solved for: it moves with the coarse velocity of
+/// its cell and carries the coarse pressure there, p_cell + rho g.(x - x_cell), as a Dirichlet
+/// value for the inner fine particles' PPE; the fine walls within the band do the same. The
+/// band (3 cells) is deeper than the kernel radius (2.5 l_f), so every solved fine particle
+/// has a full neighbourhood and (16)-(18) are not needed.
 class OverlapCoupling : public StepHooks {
  public:
   OverlapCoupling(const Scene& scene, const Level& coarse);
@@ -45,7 +53,10 @@ class OverlapCoupling : public StepHooks {
   /// Removal of fine fluid particles outside the region; returns how many.
   int removal(Level& fine);
 
+  void afterNeighbors(Level& level, double dt) override;
   void afterSurface(Level& level) override;
+  bool prescribedPressure(const Level& level, std::vector<std::uint8_t>& fixed,
+                          std::vector<double>& value) override;
   bool ppeCorrection(const Level& level, std::vector<double>& weight,
                      std::vector<double>& p_cell) override;
   bool gradientReference(const Level& level, std::vector<double>& p_self,
@@ -76,6 +87,10 @@ class OverlapCoupling : public StepHooks {
   double l_f_, chi0_, clearance_;
   bool difference_gradient_;
   bool virtual_at_centroid_;
+  bool buffer_;                                  // band: "buffer"
+  double depth_;                                 // band depth, band_layers * l_f
+  std::vector<std::pair<int, double>> faces_;    // truncated faces: (axis, coordinate)
+  std::vector<std::int32_t> moved_;              // per fine particle this step: its cell or -1
   Vec3 origin_;                      // the fine lattice's cell origin (tank min)
   std::array<long, 3> lo_{}, hi_{};  // integer cell range of the region
   std::vector<std::int32_t> band_;   // dense over the region's cells: index into centre_ or -1

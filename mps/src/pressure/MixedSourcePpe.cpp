@@ -48,17 +48,21 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
     int w = rowNnz[r];
     const int diagAt = w++;
     double diag = diagCompress;
+    double rhsFixed = 0;
     for (auto j : pb.nl.of(i)) {
       const bool inSystem = row_of_[j] >= 0;
-      if (!inSystem && !parts.surface[j]) continue;  // dummy or dry wall: no contribution
+      const bool prescribed = !inSystem && pb.fixed && (*pb.fixed)[j];
+      if (!inSystem && !prescribed && !parts.surface[j]) continue;  // dummy or dry wall
       const double wij = lapCoef * pb.c.w_lap((parts.pos[j] - xi).norm());
       diag += wij;
       if (inSystem) {
         inner[w] = row_of_[j];
         val[w++] = -wij;
+      } else if (prescribed) {
+        rhsFixed += wij * parts.p[j];
       }
     }
-    double rhs = -(1.0 - gamma_) * rho / dt * pb.divergence[i] +
+    double rhs = rhsFixed - (1.0 - gamma_) * rho / dt * pb.divergence[i] +
                  gamma_ * rho / (dt * dt) * (parts.n[i] - pb.c.n0) / pb.c.n0;
     if (pb.virtual_weight) {
       const double vw = lapCoef * (*pb.virtual_weight)[i];

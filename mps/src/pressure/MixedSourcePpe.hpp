@@ -9,7 +9,8 @@ namespace overmps {
 /// the Laplacian (7) and a quasi-compressibility term (Ikeda et al. 2001):
 ///   2d/(lambda n0) sum_j (p_j - p_i) W_ij - rho kappa / dt^2 p_i
 ///       = (1 - gamma) rho/dt <div u*>_i - gamma rho/dt^2 (n*_i - n0)/n0.
-/// Free-surface neighbours enter with p_j = 0; dummy and dry wall neighbours do not enter.
+/// Free-surface neighbours enter with p_j = 0, prescribed ones (PpeProblem::fixed) with their
+/// given p_j; dummy and dry wall neighbours do not enter.
 /// Solved as the symmetric positive definite system -A p = -b by conjugate gradients with a
 /// Jacobi preconditioner, warm-started from the previous pressures.
 class MixedSourcePpe : public PressureSolver {

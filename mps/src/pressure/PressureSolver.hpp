@@ -21,6 +21,9 @@ struct PpeProblem {
   /// added to the diagonal, and the matching right-hand side c (n0 - n*_i) p_cell.
   const std::vector<double>* virtual_weight = nullptr;
   const std::vector<double>* virtual_pressure = nullptr;
+  /// Optional: particles with a prescribed pressure parts.p[j] (not unknowns), which enter
+  /// their neighbours' rows as Dirichlet values, as free-surface neighbours do with p = 0.
+  const std::vector<std::uint8_t>* fixed = nullptr;
 };
 
 struct PpeStats {

@@ -60,9 +60,18 @@ struct Overlap {
   /// makes the corrected Laplacian exact for a linear pressure; the gradient then gets the
   /// same virtual neighbour).
   std::string virtual_neighbour = "cell";
-  double birth_clearance = 0.8;
+  double birth_clearance = 0.8;  ///< no birth within this many fine spacings of a fine particle
   /// Coarse pressures sampled at a point are moved there hydrostatically (rho g.d) first.
-  bool hydrostatic_sampling = true;  ///< no birth within this many fine spacings of a fine particle
+  bool hydrostatic_sampling = true;
+  /// The fine particles in covered imaginary cells: "buffer" (they take the coarse pressure as
+  /// a Dirichlet value for the inner fine PPE and move with the coarse velocity) or "paper"
+  /// (they are solved with (16) and moved by (17)/(18)). Measured in still water
+  /// (README, "Overlap: the band"): "paper" lets the fine floor pressure swing by thousands
+  /// of Pa and diverges within 0.4 s at a stable time step; "buffer" holds it.
+  std::string band = "buffer";
+  /// Time-step cap of the fine level; 0: time.max_dt scaled by spacing / resolution.spacing
+  /// (the stable step of a level shrinks with its spacing: README, "Still water").
+  double max_dt = 0;
 };
 
 /// A scene after loading and validation: every value resolved, defaults filled in.

@@ -48,7 +48,8 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
                     {"band_layers", s.overlap->band_layers}, {"chi0", s.overlap->chi0},
                     {"gradient", s.overlap->gradient}, {"birth_clearance", s.overlap->birth_clearance},
                     {"virtual_neighbour", s.overlap->virtual_neighbour},
-                    {"hydrostatic_sampling", s.overlap->hydrostatic_sampling}};
+                    {"hydrostatic_sampling", s.overlap->hydrostatic_sampling},
+                    {"band", s.overlap->band}, {"max_dt", s.overlap->max_dt}};
   return j;
 }
 

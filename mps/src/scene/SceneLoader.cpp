@@ -368,7 +368,7 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   if (const auto& num = root["numerics"]) readNumerics(r, num, s.numerics);
 
   if (const auto& ov = root["overlap"]) {
-    r.checkKeys(ov, "overlap", {"spacing", "region", "band_layers", "chi0", "gradient", "birth_clearance", "virtual_neighbour", "hydrostatic_sampling"});
+    r.checkKeys(ov, "overlap", {"spacing", "region", "band_layers", "chi0", "gradient", "birth_clearance", "virtual_neighbour", "hydrostatic_sampling", "band", "max_dt"});
     r.require(ov, "overlap", "spacing");
     r.require(ov, "overlap", "region");
     Overlap o;
@@ -383,6 +383,12 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
       if (o.virtual_neighbour != "cell" && o.virtual_neighbour != "centroid")
         r.fail(ov["virtual_neighbour"], "overlap.virtual_neighbour", "must be 'cell' or 'centroid'");
     }
+    if (ov["band"]) {
+      o.band = r.string(ov["band"], "overlap.band");
+      if (o.band != "buffer" && o.band != "paper")
+        r.fail(ov["band"], "overlap.band", "must be 'buffer' or 'paper'");
+    }
+    if (ov["max_dt"]) o.max_dt = r.nonNegative(ov["max_dt"], "overlap.max_dt");
     if (ov["birth_clearance"]) o.birth_clearance = r.nonNegative(ov["birth_clearance"], "overlap.birth_clearance");
     if (ov["gradient"]) {
       o.gradient = r.string(ov["gradient"], "overlap.gradient");

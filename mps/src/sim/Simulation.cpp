@@ -55,7 +55,8 @@ double Simulation::volumeDrift() const {
 bool Simulation::stepFine(double dt) {
   const double lf = scene_.overlap->spacing;
   const double umax = fine_->maxFluidSpeed();
-  double dtf = std::min(dt, scene_.max_dt);
+  const double cap = scene_.overlap->max_dt > 0 ? scene_.overlap->max_dt : scene_.max_dt * lf / scene_.spacing;
+  double dtf = std::min(dt, cap);
   if (umax > 0) dtf = std::min(dtf, scene_.courant * lf / umax);
   const int sub = std::max(1, int(std::ceil(dt / dtf - 1e-9)));
   for (int k = 1; k <= sub; ++k) {
