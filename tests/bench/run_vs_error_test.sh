@@ -45,22 +45,22 @@ cat >"$d/fake.json" <<'JSON'
   "errors": {"p1_peak": 20000.0, "p1_peak_rel_error": 0.78, "p1_peak_signed_error": 0.78,
              "p1_peak_time": 0.44, "p1_peak_time_error": 0.025, "h2_nmae": 0.10}},
  {"name": "ovl-0.04+0.02-small", "kind": "ovl", "h": 0.04, "fine": 0.02, "region": "small",
-  "status": "ok", "solver_wall_s": 100.0, "wall_s": 105.0, "count": 60000, "count_fine_max": 25000,
+  "status": "ok", "solver_wall_s": 100.0, "wall_s": 105.0, "cpu_s": 200, "count": 60000, "count_fine_max": 25000,
   "steps": 1000, "substeps_fine": 2100,
   "errors": {"p1_peak": 20500.0, "p1_peak_rel_error": 0.82, "h2_nmae": 0.12}},
  {"name": "ovl-0.04+0.02-large", "kind": "ovl", "h": 0.04, "fine": 0.02, "region": "large",
   "status": "diverged", "solver_wall_s": 50.0, "errors": {"p1_peak": 90000.0}},
  {"name": "vof-0.02", "kind": "vof", "h": 0.02, "fine": null, "region": null, "status": "ok",
-  "solver_wall_s": 800.0, "wall_s": 900.0, "count": 480000, "steps": 1000,
+  "solver_wall_s": 800.0, "wall_s": 900.0, "cpu_s": 1600, "count": 480000, "steps": 1000,
   "errors": {"p1_peak": 9000.0, "p1_peak_rel_error": 0.20, "h2_nmae": 0.05}},
  {"name": "vof-0.04", "kind": "vof", "h": 0.04, "fine": null, "region": null, "status": "ok",
   "solver_wall_s": 200.0, "wall_s": 220.0, "errors": {"p1_peak_rel_error": 0.25, "h2_nmae": 0.06}}
 ]}
 JSON
 "$script" --tabulate "$d/fake.json" >"$d/tab.txt" 2>&1 || bad "--tabulate exits $?: $(tail -3 "$d/tab.txt")"
-expect "$d/tab.txt" "ovl-0.04+0.02-small / uni-0.02: wall 0.25, P1 peak +2.5 %  [target: wall <= 0.35, |P1 diff| <= 3 %: met]"
+expect "$d/tab.txt" "ovl-0.04+0.02-small / uni-0.02: wall 0.25 (CPU 0.25), P1 peak +2.5 %  [target: wall <= 0.35, |P1 diff| <= 3 %: met]"
 expect "$d/tab.txt" "ovl-0.04+0.02-large / uni-0.02: n/a (ovl-0.04+0.02-large diverged, uni-0.02 ok)"
-expect "$d/tab.txt" "MPS / VOF at 0.02 m: uni-0.02 / vof-0.02: solver wall 0.50 (whole process 0.46); P1 peak error 78.0 % vs 20.0 %; H2 NMAE 10.0 % vs 5.0 %  [target: faster, P1 error no worse: missed]"
+expect "$d/tab.txt" "MPS / VOF at 0.02 m: uni-0.02 / vof-0.02: solver wall 0.50 (whole process 0.46, CPU 0.50); P1 peak error 78.0 % vs 20.0 %; H2 NMAE 10.0 % vs 5.0 %  [target: faster, P1 error no worse: missed]"
 expect "$d/tab.txt" "uniform 0.02: 450 k particle-steps/s on 2 threads  [target >= 400 k: met]"
 grep -q "at 0.04 m" "$d/tab.txt" && bad "a VOF run without its uniform MPS twin got a ratio"
 [ -f "$d/fake.md" ] || bad "no fake.md"
