@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "operators/Operators.hpp"
+#include "output/Checkpoint.hpp"
 
 namespace overmps {
 namespace {
@@ -30,19 +31,25 @@ void Level::prepare() {
 }
 
 void Level::rebuildNeighbors() {
-  const std::size_t n = parts_.size();
-  cells_.bin(parts_.pos);
+  list_pos_ = parts_.pos;
+  list_kind_ = parts_.kind;
+  indexNeighbors();
+}
+
+void Level::indexNeighbors() {
+  const std::size_t n = list_pos_.size();
+  cells_.bin(list_pos_);
   // Rows for the fluid and for the wall particles within reach of some fluid particle. Dry
   // walls and all dummies get no row: nothing of theirs enters the step. One build over the
   // walls of cells next to fluid, then the walls that found no fluid are dropped.
   std::vector<std::uint8_t> fluid(n), wall(n);
   for (std::size_t i = 0; i < n; ++i) {
-    fluid[i] = parts_.kind[i] == Kind::Fluid;
-    wall[i] = parts_.kind[i] == Kind::Wall;
+    fluid[i] = list_kind_[i] == Kind::Fluid;
+    wall[i] = list_kind_[i] == Kind::Wall;
   }
   need_ = fluid;
   cells_.markNearSeeds(fluid, wall, need_);
-  cells_.build(parts_.pos, need_, nl_);
+  cells_.build(list_pos_, need_, nl_);
   for (std::size_t i = 0; i < n; ++i) {
     if (!wall[i] || !need_[i]) continue;
     bool wet = false;
@@ -229,6 +236,30 @@ double Level::maxFluidSpeed() const {
       m = std::isnan(s) ? INFINITY : std::max(m, s);
     }
   return std::sqrt(m);
+}
+
+void Level::save(CheckpointWriter& w) const {
+  w.tag("LEVL");
+  w.put(c_.l0);
+  parts_.save(w);
+  w.put(steps_);
+  w.put(times_);
+  w.put(list_pos_);
+  w.put(list_kind_);
+}
+
+void Level::load(CheckpointReader& r) {
+  r.tag("LEVL");
+  double l0;
+  r.get(l0);
+  r.require(l0 == c_.l0, "a level of spacing " + std::to_string(l0) + " m, this one has " + std::to_string(c_.l0));
+  parts_.load(r);
+  r.get(steps_);
+  r.get(times_);
+  r.get(list_pos_);
+  r.get(list_kind_);
+  r.require(list_kind_.size() == list_pos_.size(), "neighbour-list positions and kinds of unequal length");
+  indexNeighbors();
 }
 
 }  // namespace overmps

@@ -12,6 +12,9 @@
 
 namespace overmps {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 /// Wall-clock seconds spent in each phase of the step, summed over the run.
 struct PhaseTimes {
   double explicit_s = 0, neighbors_s = 0, density_surface_s = 0, ppe_assembly_s = 0,
@@ -63,12 +66,21 @@ class Level {
   /// Rebuilds cell bins and neighbour lists at the current positions (after births/removals).
   void rebuildNeighbors();
 
+  /// The state the next step depends on: the particles, the step count (for the reordering),
+  /// the phase times, and the positions and kinds the neighbour lists were built from (the
+  /// next step's viscous term and a coupling's searches still use those lists), so that
+  /// load() rebuilds the very same lists and a restarted run repeats the continuous one.
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
+
  private:
   void explicitStep(double dt);
   int collide(double dt);
   void densityAndSurface();
   PpeStats solvePressure(double dt);
   void correct(double dt);
+  /// Cell bins, neighbour rows and need_ from list_pos_ and list_kind_.
+  void indexNeighbors();
 
   Particles parts_;
   LevelConstants c_;
@@ -79,6 +91,8 @@ class Level {
   std::unique_ptr<PressureSolver> pressure_;
   std::unique_ptr<SurfaceDetector> surface_;
   StepHooks* hooks_ = nullptr;
+  std::vector<Vec3> list_pos_;  // positions and kinds at the last neighbour build
+  std::vector<Kind> list_kind_;
   std::vector<std::uint8_t> need_, unknown_;
   std::vector<double> div_, vweight_, vpressure_, pself_;
   std::vector<Vec3> dv_, gextra_;

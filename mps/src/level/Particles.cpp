@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "output/Checkpoint.hpp"
+
 namespace overmps {
 
 void Particles::add(const Vec3& x, Kind k, const Vec3& v) {
@@ -46,5 +48,33 @@ void Particles::erase(const std::vector<std::uint8_t>& remove) {
 }
 
 std::size_t Particles::count(Kind k) const { return std::size_t(std::count(kind.begin(), kind.end(), k)); }
+
+void Particles::save(CheckpointWriter& w) const {
+  w.tag("PART");
+  w.put(pos);
+  w.put(vel);
+  w.put(p);
+  w.put(n);
+  w.put(kind);
+  w.put(surface);
+  w.put(wall_ref);
+}
+
+void Particles::load(CheckpointReader& r) {
+  r.tag("PART");
+  r.get(pos);
+  r.get(vel);
+  r.get(p);
+  r.get(n);
+  r.get(kind);
+  r.get(surface);
+  r.get(wall_ref);
+  const std::size_t m = pos.size();
+  r.require(vel.size() == m && p.size() == m && n.size() == m && kind.size() == m && surface.size() == m &&
+                wall_ref.size() == m,
+            "particle arrays of unequal length");
+  for (auto k : kind) r.require(std::uint8_t(k) <= std::uint8_t(Kind::Dummy), "a particle of unknown kind");
+  for (auto w : wall_ref) r.require(w >= -1 && w < std::int32_t(m), "a dummy refers to a particle that does not exist");
+}
 
 }  // namespace overmps

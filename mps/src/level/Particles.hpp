@@ -6,6 +6,9 @@
 
 namespace overmps {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 /// The particles of one resolution level, as structure of arrays.
 struct Particles {
   std::vector<Vec3> pos;
@@ -23,6 +26,9 @@ struct Particles {
   /// Removes the particles flagged in `remove` (keeps order of the rest); fixes wall_ref.
   void erase(const std::vector<std::uint8_t>& remove);
   std::size_t count(Kind k) const;
+  /// Every array, for a checkpoint; load() refuses arrays of unequal lengths.
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
 };
 
 }  // namespace overmps

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "geometry/ParticleGenerator.hpp"
+#include "output/Checkpoint.hpp"
 #include "overlap/CoveredLength.hpp"
 
 namespace overmps {
@@ -245,6 +246,33 @@ double OverlapCoupling::coarseVolumeInRegion() const {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.kind[i] == Kind::Fluid && region_.contains(p.pos[i])) ++n;
   return double(n) * std::pow(coarse_.spacing(), 3);
+}
+
+void OverlapCoupling::save(CheckpointWriter& w) const {
+  w.tag("OVLP");
+  w.put(std::uint64_t(centre_.size()));
+  for (int s = 0; s < 2; ++s) {
+    w.put(p_[s]);
+    w.put(chi_[s]);
+    w.put(u_[s]);
+  }
+  w.put(theta_);
+}
+
+void OverlapCoupling::load(CheckpointReader& r) {
+  r.tag("OVLP");
+  std::uint64_t cells;
+  r.get(cells);
+  r.require(cells == centre_.size(), std::to_string(cells) + " imaginary cells, this region has " +
+                                         std::to_string(centre_.size()));
+  for (int s = 0; s < 2; ++s) {
+    r.get(p_[s]);
+    r.get(chi_[s]);
+    r.get(u_[s]);
+    r.require(p_[s].size() == cells && chi_[s].size() == cells && u_[s].size() == cells,
+              "imaginary-cell samples of the wrong length");
+  }
+  r.get(theta_);
 }
 
 }  // namespace overmps

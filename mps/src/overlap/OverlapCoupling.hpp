@@ -9,6 +9,9 @@
 
 namespace overmps {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 /// The overlapping particle technique, section 3 of the paper: a fine level in a region of the
 /// tank, one-way coupled to the coarse level that fills the whole tank.
 ///
@@ -59,6 +62,11 @@ class OverlapCoupling : public StepHooks {
   std::size_t inflowCells() const;
   double chi(std::size_t cell) const { return interp(chi_, cell); }
   double pCell(std::size_t cell) const { return interp(p_, cell); }
+
+  /// The coarse samples at the imaginary cells (both snapshots) and the time fraction: the
+  /// next fine step interpolates between them. The cells themselves follow from the scene.
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
 
   /// Coarse water volume inside the region: coarse fluid particles there times l_c^3.
   double coarseVolumeInRegion() const;
