@@ -83,6 +83,10 @@ struct Scene {
   std::vector<PressureProbe> pressure_probes;
   std::vector<HeightProbe> height_probes;
   double vtk_interval = 0;  ///< 0: no VTK output
+  /// DIR/checkpoint.bin is rewritten every checkpoint_steps steps and every checkpoint_wall_s
+  /// seconds of wall time (0 turns either off), at t = 0, at the end and on SIGINT/SIGTERM.
+  int checkpoint_steps = 0;
+  double checkpoint_wall_s = 60.0;
   Numerics numerics;
   std::optional<Overlap> overlap;
 };

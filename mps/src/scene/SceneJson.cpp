@@ -25,7 +25,9 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
   for (const auto& p : s.pressure_probes) pp[p.name] = vec(p.position);
   for (const auto& h : s.height_probes) hp[h.name] = {h.x, h.y};
   j["probes"] = {{"pressure", pp}, {"height", hp}};
-  j["output"] = {{"vtk_interval", s.vtk_interval}};
+  j["output"] = {{"vtk_interval", s.vtk_interval},
+                 {"checkpoint_steps", s.checkpoint_steps},
+                 {"checkpoint_wall_s", s.checkpoint_wall_s}};
   const auto& n = s.numerics;
   j["numerics"] = {{"re_number_density", n.re_number_density},
                    {"re_laplacian", n.re_laplacian},

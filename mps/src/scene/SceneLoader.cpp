@@ -362,8 +362,12 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   }
 
   if (const auto& out = root["output"]) {
-    r.checkKeys(out, "output", {"vtk_interval"});
+    r.checkKeys(out, "output", {"vtk_interval", "checkpoint_steps", "checkpoint_wall_s"});
     if (out["vtk_interval"]) s.vtk_interval = r.nonNegative(out["vtk_interval"], "output.vtk_interval");
+    if (out["checkpoint_steps"])
+      s.checkpoint_steps = r.integer(out["checkpoint_steps"], "output.checkpoint_steps", 0, 1000000000);
+    if (out["checkpoint_wall_s"])
+      s.checkpoint_wall_s = r.nonNegative(out["checkpoint_wall_s"], "output.checkpoint_wall_s");
   }
   if (const auto& num = root["numerics"]) readNumerics(r, num, s.numerics);
 
