@@ -9,9 +9,15 @@
 #include <fstream>
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "output/AtomicFile.hpp"
+#include "output/Checkpoint.hpp"
 #include "scene/SceneJson.hpp"
 #include "scene/SceneLoader.hpp"
 #include "sim/Simulation.hpp"
+#include "sim/StopSignals.hpp"
 
 namespace fs = std::filesystem;
 using namespace overmps;
@@ -29,7 +35,9 @@ void prepareOutput(const fs::path& out, bool force) {
     if (!fs::is_empty(out)) {
       if (!force)
         throw SceneError("--out", 0, "", out.string() + " is not empty (use --force to overwrite the results in it)");
-      for (const char* f : {"probes.csv", "run.json", "particles.pvd", "vtk"}) fs::remove_all(out / f, ec);
+      for (const char* f : {"probes.csv", "run.json", "particles.pvd", "vtk", "checkpoint.bin", "scene.yaml",
+                            "restart.json", ".checkpoint.bin.tmp", ".run.json.tmp", ".particles.pvd.tmp"})
+        fs::remove_all(out / f, ec);
     }
   }
   // Probe writability without leaving anything behind.
@@ -40,6 +48,42 @@ void prepareOutput(const fs::path& out, bool force) {
     throw SceneError("--out", 0, "", "cannot create " + out.string() + ": " + probeDir.string() + " is not a directory");
   if (access(probeDir.c_str(), W_OK | X_OK) != 0)
     throw SceneError("--out", 0, "", "cannot write into " + probeDir.string());
+}
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SceneError(file.string(), 0, "", "cannot read the file");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// What a restart needs besides the checkpoint: DIR/scene.yaml (the scene's text as the run
+/// read it) and DIR/restart.json (the scene's original path and the --set overrides).
+void storeScene(const fs::path& out, const std::string& text, const std::string& source,
+                const std::vector<std::string>& sets) {
+  fs::create_directories(out);
+  writeFileAtomically(out / "scene.yaml", text);
+  writeFileAtomically(out / "restart.json", nlohmann::json{{"scene", source}, {"set", sets}}.dump(2) + "\n");
+}
+
+Scene loadStoredScene(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw SceneError("--restart", 0, "", dir.string() + " is not a directory");
+  if (access(dir.c_str(), W_OK | X_OK) != 0) throw SceneError("--restart", 0, "", "cannot write into " + dir.string());
+  if (!fs::exists(dir / "checkpoint.bin"))
+    throw SceneError((dir / "checkpoint.bin").string(), 0, "",
+                     "no checkpoint: not a directory overmps run wrote, or the run was killed before its first one");
+  const auto args = dir / "restart.json";
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(readText(args));
+    Scene s = loadSceneFromString(readText(dir / "scene.yaml"), (dir / "scene.yaml").string(),
+                                  j.at("set").get<std::vector<std::string>>());
+    s.file = j.at("scene").get<std::string>();  // as the first run named it (run.json, checkpoint)
+    return s;
+  } catch (const nlohmann::json::exception& e) {
+    throw SceneError(args.string(), 0, "", std::string("not what overmps run wrote: ") + e.what());
+  }
 }
 
 std::string eta(double s) {
@@ -59,14 +103,33 @@ int main(int argc, char** argv) {
   double endTime = -1;
   int threads = 0;
   bool force = false;
+  std::string restartDir;
+  app.footer(
+      "Exit codes: 0 done; 2 bad input (the file, line and key are named; nothing is written) or an\n"
+      "unusable checkpoint; 3 the run diverged (the last good state is written); 130 / 143 stopped\n"
+      "by SIGINT / SIGTERM at the end of a step, after writing a checkpoint and run.json\n"
+      "(\"status\": \"interrupted\"); 1 any other error (a file that cannot be written).\n"
+      "Continue a stopped or killed run with: overmps run --restart DIR [--end-time T].");
 
   auto* run = app.add_subcommand("run", "run a scene");
-  run->add_option("scene", scenePath, "scene file (YAML)")->required();
-  run->add_option("--out", outDir, "output directory")->required();
-  run->add_option("--end-time", endTime, "simulated end time, s (default: the scene's time.end)");
-  run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
-  run->add_option("--threads", threads, "OpenMP threads (default: all cores)");
-  run->add_flag("--force", force, "overwrite the results of an earlier run in --out");
+  auto* sceneOpt = run->add_option("scene", scenePath, "scene file (YAML)");
+  auto* outOpt = run->add_option("--out", outDir, "output directory")->type_name("DIR");
+  run->add_option("--end-time", endTime,
+                  "simulated end time, s (default: the scene's time.end; with --restart, the end time "
+                  "the run was asked for)");
+  auto* setOpt = run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
+  run->add_option("--threads", threads,
+                  "OpenMP threads (default: all cores; with --restart, as many as the run had)");
+  auto* forceOpt = run->add_flag("--force", force, "overwrite the results of an earlier run in --out");
+  run->add_option("--restart", restartDir,
+                  "continue the run in DIR from its last checkpoint (DIR/checkpoint.bin, written every "
+                  "output.checkpoint_steps steps and output.checkpoint_wall_s s of wall time, at the end "
+                  "and on SIGINT/SIGTERM), with the scene stored in DIR; --end-time may extend it")
+      ->type_name("DIR")
+      ->excludes(sceneOpt)
+      ->excludes(outOpt)
+      ->excludes(setOpt)
+      ->excludes(forceOpt);
 
   auto* check = app.add_subcommand("check", "validate a scene and print it resolved");
   check->add_option("scene", scenePath, "scene file (YAML)")->required();
@@ -80,13 +143,23 @@ int main(int argc, char** argv) {
   }
 
   Scene scene;
+  std::string sceneText;
+  const bool restart = *run && !restartDir.empty();
   try {
-    scene = loadScene(scenePath, sets);
+    if (restart) {
+      scene = loadStoredScene(restartDir);
+      outDir = restartDir;
+    } else {
+      if (*run && (scenePath.empty() || outDir.empty()))
+        throw SceneError("run", 0, "", "needs SCENE and --out DIR, or --restart DIR");
+      sceneText = readText(scenePath);
+      scene = loadSceneFromString(sceneText, scenePath, sets);
+    }
     if (*run) {
       if (app.got_subcommand(run) && run->count("--end-time") && !(endTime > 0))
         throw SceneError("--end-time", 0, "", "must be positive");
       if (run->count("--threads") && threads < 1) throw SceneError("--threads", 0, "", "must be at least 1");
-      prepareOutput(outDir, force);
+      if (!restart) prepareOutput(outDir, force);
     }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "overmps: error: %s\n", e.what());
@@ -99,13 +172,35 @@ int main(int argc, char** argv) {
   }
 
   if (threads > 0) omp_set_num_threads(threads);
-  const double end = endTime > 0 ? endTime : scene.end_time;
+  double end = endTime > 0 ? endTime : scene.end_time;
   const bool tty = isatty(fileno(stderr));
   spdlog::set_pattern("[%H:%M:%S] %v");
-  spdlog::info("overmps: scene {} ({}), spacing {} m, to t = {} s, {} threads", scene.name, scene.file,
-               scene.spacing, end, omp_get_max_threads());
+  installStopSignals();
   try {
     Simulation sim(scene);
+    if (restart) {
+      try {
+        const OutputState& state = sim.restore(restartDir);
+        if (endTime <= 0) end = state.end_time;
+        if (end < sim.time() - 1e-9 * scene.max_dt)
+          throw SceneError("--end-time", 0, "", std::to_string(end) + " s is before the checkpoint's t = " +
+                                                    std::to_string(sim.time()) + " s");
+        if (threads == 0 && state.threads > 0) omp_set_num_threads(state.threads);
+        if (omp_get_max_threads() != state.threads)
+          spdlog::warn("the run had {} threads, this one {}: it will not repeat the run to the last bit",
+                       state.threads, omp_get_max_threads());
+      } catch (const std::runtime_error& e) {  // CheckpointError, SceneError
+        std::fprintf(stderr, "overmps: error: %s\n", e.what());
+        return kBadInput;
+      }
+      spdlog::info("overmps: restart of {} from t = {} s (step {}), to t = {} s, {} threads", restartDir,
+                   sim.time(), sim.stats().steps, end, omp_get_max_threads());
+    } else {
+      storeScene(outDir, sceneText, scenePath, sets);
+      spdlog::info("overmps: scene {} ({}), spacing {} m, to t = {} s, {} threads", scene.name, scene.file,
+                   scene.spacing, end, omp_get_max_threads());
+    }
+    sim.setStopRequest([] { return stopSignal() != 0; });
     const auto& p = sim.coarse().particles();
     spdlog::info("particles: {} fluid, {} wall, {} dummy", p.count(Kind::Fluid), p.count(Kind::Wall),
                  p.count(Kind::Dummy));
@@ -126,7 +221,11 @@ int main(int argc, char** argv) {
     if (rc == 3)
       spdlog::error("the run diverged at t = {:.5f} s (NaN or speed above numerics.max_speed = {} m/s); "
                     "the last good state is in {}", sim.time(), scene.numerics.max_speed, outDir);
-    else
+    else if (rc == Simulation::kInterrupted) {
+      spdlog::warn("stopped by signal {} at t = {:.5f} s; continue with: overmps run --restart {}", stopSignal(),
+                   sim.time(), outDir);
+      return 128 + stopSignal();
+    } else
       spdlog::info("done: t = {:.4f} s in {} steps; results in {}", sim.time(), sim.stats().steps, outDir);
     return rc;
   } catch (const std::exception& e) {

@@ -11,6 +11,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <cstdio>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -91,6 +92,21 @@ void VtkSeries::write(double time, const std::vector<const Particles*>& levels) 
   std::snprintf(name, sizeof name, "vtk/particles_%05zu.vtu", frames_.size());
   writeVtu(dir_ / name, levels);
   frames_.emplace_back(time, name);
+  writePvd();
+}
+
+void VtkSeries::resume(const std::vector<std::pair<double, std::string>>& frames) {
+  frames_ = frames;
+  std::set<std::string> keep;
+  for (const auto& f : frames_) keep.insert(std::filesystem::path(f.second).filename().string());
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir_ / "vtk", ec))
+    for (const auto& e : std::filesystem::directory_iterator(dir_ / "vtk")) {
+      const auto name = e.path().filename().string();
+      const bool frame = name.rfind("particles_", 0) == 0 && e.path().extension() == ".vtu";
+      const bool temporary = name.front() == '.' && e.path().extension() == ".tmp";
+      if ((frame && !keep.count(name)) || temporary) std::filesystem::remove(e.path(), ec);
+    }
   writePvd();
 }
 

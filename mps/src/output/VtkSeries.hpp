@@ -16,8 +16,9 @@ class VtkSeries {
   explicit VtkSeries(std::filesystem::path dir);
   /// One frame from one or more levels (level index = position in the list).
   void write(double time, const std::vector<const Particles*>& levels);
-  /// Appends already-written frames (a restart continues the series).
-  void adopt(const std::vector<std::pair<double, std::string>>& frames) { frames_ = frames; }
+  /// A restart continues the series after `frames`: the .pvd lists only them again, and the
+  /// frames and temporary files a killed run wrote after them are removed.
+  void resume(const std::vector<std::pair<double, std::string>>& frames);
   const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
 
  private:

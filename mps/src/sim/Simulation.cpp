@@ -227,12 +227,17 @@ int Simulation::run(const std::filesystem::path& out, double end_time,
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const std::clock_t c0 = std::clock();
-  auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  auto cpu = [&] { return double(std::clock() - c0) / CLOCKS_PER_SEC; };
+  // A restarted run counts the time its predecessors took up to the checkpoint.
+  const double wall0 = resume_ ? resume_->wall_s : 0.0, cpu0 = resume_ ? resume_->cpu_s : 0.0;
+  auto wall = [&] { return wall0 + std::chrono::duration<double>(Clock::now() - t0).count(); };
+  auto cpu = [&] { return cpu0 + double(std::clock() - c0) / CLOCKS_PER_SEC; };
 
   std::filesystem::create_directories(out);
-  ProbeCsv csv(out / "probes.csv", probes_.names(), false);
+  // Rows written after the checkpoint (by a run killed later) are dropped and computed again.
+  if (resume_) std::filesystem::resize_file(out / "probes.csv", resume_->csv_bytes);
+  ProbeCsv csv(out / "probes.csv", probes_.names(), resume_.has_value());
   VtkSeries vtk(out);
+  if (resume_ && scene_.vtk_interval > 0) vtk.resume(resume_->frames);
   std::vector<double> values;
   auto sample = [&] {
     if (probes_.size() == 0) return;
@@ -249,13 +254,32 @@ int Simulation::run(const std::filesystem::path& out, double end_time,
     next_output_ += scene_.vtk_interval;
   };
   auto writeSummary = [&](const std::string& status) {
-    csv.flush();
     writeFileAtomically(out / "run.json", summary(status, wall(), cpu(), end_time).dump(2) + "\n");
   };
-  sample();
-  if (scene_.vtk_interval > 0) frame();
+  long checkpointStep = stats_.steps;
+  double checkpointWall = wall();
+  auto checkpoint = [&] {
+    saveCheckpoint(out / "checkpoint.bin", {csv.bytes(), vtk.frames(), end_time, omp_get_max_threads(), wall(), cpu()});
+    checkpointStep = stats_.steps;
+    checkpointWall = wall();
+  };
+  auto checkpointDue = [&] {
+    return (scene_.checkpoint_steps > 0 && stats_.steps - checkpointStep >= scene_.checkpoint_steps) ||
+           (scene_.checkpoint_wall_s > 0 && wall() - checkpointWall >= scene_.checkpoint_wall_s);
+  };
+  if (!resume_) {
+    sample();
+    if (scene_.vtk_interval > 0) frame();
+    checkpoint();
+  }
+  resume_.reset();
   const double eps = 1e-9 * scene_.max_dt;
   while (time_ < end_time - eps) {
+    if (stop_ && stop_()) {
+      checkpoint();
+      writeSummary("interrupted");
+      return kInterrupted;
+    }
     double dt = std::min(nextDt(), end_time - time_);
     if (!step(dt)) {
       // The state is the last good one: write it, and say so.
@@ -268,7 +292,9 @@ int Simulation::run(const std::filesystem::path& out, double end_time,
     if (scene_.vtk_interval > 0 && time_ >= next_output_ - eps) frame();
     if (progress)
       progress({time_, end_time, dt, wall(), stats_.steps, stats_.ppe_iterations_last, coarse_->particles().size()});
+    if (checkpointDue()) checkpoint();
   }
+  checkpoint();
   writeSummary("ok");
   return 0;
 }

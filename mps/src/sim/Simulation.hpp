@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +14,9 @@
 #include "scene/Scene.hpp"
 
 namespace overmps {
+
+class CheckpointWriter;
+class CheckpointReader;
 
 struct Progress {
   double time, end_time, dt, wall_s;
@@ -39,6 +43,17 @@ struct RunStats {
   std::size_t fine_fluid_max = 0;
   double volume_drift_max = 0;  // max |V_fine - V_coarse,region| / V_coarse,region
   std::vector<std::array<double, 5>> history;  // t, fine fluid, births, removals, drift
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
+};
+
+/// What a run's outputs need to continue after a checkpoint.
+struct OutputState {
+  std::uint64_t csv_bytes = 0;  ///< length of probes.csv when the checkpoint was written
+  std::vector<std::pair<double, std::string>> frames;  ///< the VTK series so far
+  double end_time = 0;          ///< the end time that run was asked for
+  int threads = 0;              ///< its OpenMP threads (bitwise repeatable only with as many)
+  double wall_s = 0, cpu_s = 0; ///< time the run had taken up to the checkpoint
 };
 
 /// A scene's time loop: the levels, the time step rule, probes and output, divergence checks.
@@ -53,10 +68,25 @@ class Simulation {
   /// a fluid speed above numerics.max_speed.
   bool step(double dt);
 
-  /// Runs to end_time writing probes.csv, particles.pvd + vtk/, run.json into out.
-  /// Returns the process exit code: 0 done, 3 diverged.
+  /// Runs to end_time writing probes.csv, particles.pvd + vtk/, run.json and checkpoint.bin
+  /// into out. Returns 0 done, 3 diverged, kInterrupted when the stop request came.
   int run(const std::filesystem::path& out, double end_time,
           const std::function<void(const Progress&)>& progress);
+  static constexpr int kInterrupted = 4;
+  /// Asked after every step; true: run() writes a checkpoint and run.json with status
+  /// "interrupted" and returns kInterrupted.
+  void setStopRequest(std::function<bool()> stop) { stop_ = std::move(stop); }
+
+  /// Everything the next steps depend on: time, next output time, stats, both levels, the
+  /// coupling. load() expects a simulation built from the same scene (checked).
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
+  /// save() and the outputs' state into a checkpoint file (atomically).
+  void saveCheckpoint(const std::filesystem::path& file, const OutputState& out) const;
+  /// Loads dir/checkpoint.bin; run() into dir then continues the outputs (probes.csv cut at
+  /// the checkpoint's row) instead of starting them. Throws CheckpointError on a missing,
+  /// corrupt or mismatched checkpoint or a probes.csv shorter than it says.
+  const OutputState& restore(const std::filesystem::path& dir);
 
   double time() const { return time_; }
   const Level& coarse() const { return *coarse_; }
@@ -84,6 +114,8 @@ class Simulation {
   RunStats stats_;
   double initial_volume_ = 0;
   std::size_t initial_fluid_ = 0;
+  std::function<bool()> stop_;
+  std::optional<OutputState> resume_;
 };
 
 }  // namespace overmps
