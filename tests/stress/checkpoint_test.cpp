@@ -19,12 +19,21 @@ using namespace overmps;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("overmps_ckpt_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+/// A directory of its own for one test, removed at the end of it.
+struct Scratch {
+  fs::path dir;
+  explicit Scratch(const std::string& name)
+      : dir(fs::temp_directory_path() / ("overmps_ckpt_" + std::to_string(::getpid())) / name) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir.parent_path(), ec);
+  }
+  operator const fs::path&() const { return dir; }
+  fs::path operator/(const std::string& f) const { return dir / f; }
+};
 
 std::string slurp(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
@@ -78,7 +87,8 @@ void expectSameParticles(const Particles& a, const Particles& b, const std::stri
 }  // namespace
 
 TEST(CheckpointFile, ReadsBackWhatWasWritten) {
-  const auto f = sample(scratch("roundtrip"));
+  const Scratch dir("roundtrip");
+  const auto f = sample(dir);
   CheckpointReader r(f);
   r.tag("TEST");
   double x;
@@ -95,7 +105,7 @@ TEST(CheckpointFile, ReadsBackWhatWasWritten) {
 }
 
 TEST(CheckpointFile, RefusesCorruptTruncatedOrForeignFiles) {
-  const auto dir = scratch("corrupt");
+  const Scratch dir("corrupt");
   const auto f = sample(dir);
   const std::string good = slurp(f);
   ASSERT_EQ(refusal(f), "");
@@ -165,7 +175,7 @@ class Restart : public ::testing::TestWithParam<RestartCase> {};
 TEST_P(Restart, RepeatsTheContinuousRunBitForBit) {
   const auto [name, n, k, births] = GetParam();
   const Scene scene = testScene(name);
-  const auto dir = scratch(std::string("restart_") + name);
+  const Scratch dir(std::string("restart_") + name);
 
   Simulation a(scene);
   for (int s = 0; s < n; ++s) ASSERT_TRUE(a.step(a.nextDt()));
@@ -214,7 +224,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, Restart,
                          });
 
 TEST(Restart, RefusesACheckpointOfAnotherScene) {
-  const auto dir = scratch("other_scene");
+  const Scratch dir("other_scene");
   const std::string cases = OVERMPS_CASES;
   Simulation b(loadScene(cases + "/hydrostatic.yaml"));
   ASSERT_TRUE(b.step(b.nextDt()));
@@ -239,7 +249,7 @@ TEST(Restart, RefusesACheckpointOfAnotherScene) {
 // particles hold at the checkpoint: a restored level has the very same lists.
 TEST(Restart, RestoresTheNeighbourListsTheNextStepUses) {
   const Scene scene = testScene("dam-break-overlap");
-  const auto dir = scratch("lists");
+  const Scratch dir("lists");
   Simulation b(scene);
   for (int s = 0; s < 23; ++s) ASSERT_TRUE(b.step(b.nextDt()));
   CheckpointWriter w;

@@ -7,8 +7,10 @@
 #  2. SIGTERM after a random number of steps: exit 143, run.json "interrupted", then --restart;
 #  3. SIGINT the same way: exit 130;
 #  4. refused restarts exit 2 naming the file and change nothing: a corrupt checkpoint, an
-#     --end-time before the checkpoint, --set with --restart, a directory with no checkpoint.
-# About 25 s on one loaded core. Usage: restart_cli.sh OVERMPS_BIN CASES_DIR
+#     --end-time before the checkpoint, --set with --restart, a directory with no checkpoint;
+#  5. output.checkpoint_wall_s: a run killed after 40 steps restarts past step 0 when it
+#     checkpoints every 0.05 s of wall time, from step 0 with both keys 0.
+# About 30 s on the loaded 2-core machine. Usage: restart_cli.sh OVERMPS_BIN CASES_DIR
 set -uo pipefail
 bin=${1:?usage: restart_cli.sh OVERMPS_BIN CASES_DIR}
 cases=${2:?usage: restart_cli.sh OVERMPS_BIN CASES_DIR}
@@ -84,6 +86,26 @@ refused "--set with --restart" "excludes" --restart "$tmp/B" --set time.courant=
 mkdir -p "$tmp/empty"
 refused "no checkpoint" "checkpoint" --restart "$tmp/empty"
 [ -z "$(ls -A "$tmp/empty")" ] && ok "no checkpoint: wrote nothing" || bad "no checkpoint: wrote into the directory"
+
+# 5. the checkpoint keys: killed (SIGKILL) after 40 of 60 steps, a run checkpointing every
+#    0.05 s of wall time restarts past t = 0, one with both keys 0 from t = 0 (its first checkpoint).
+for keys in "checkpoint_wall_s=0.05 checkpoint_steps=0" "checkpoint_wall_s=0 checkpoint_steps=0"; do
+  d=$tmp/keys
+  rm -rf "$d"
+  set -- $keys
+  "$bin" run "$cases/hydrostatic.yaml" --out "$d" --end-time 0.12 --threads 1 --set "output.$1" --set "output.$2" >"$d.log" 2>&1 &
+  pid=$!
+  while kill -0 $pid 2>/dev/null && [ "$(cat "$d/probes.csv" 2>/dev/null | wc -l)" -lt 42 ]; do sleep 0.02; done
+  kill -KILL $pid 2>/dev/null
+  { wait $pid; } 2>/dev/null
+  "$bin" run --restart "$d" >"$d.log" 2>&1 || bad "$keys: --restart exited $?"
+  step=$(sed -n 's/.*restart of .* (step \([0-9]*\)).*/\1/p' "$d.log")
+  if [ "$1" = checkpoint_wall_s=0.05 ]; then
+    [ "${step:-0}" -gt 0 ] && ok "$keys: restarted from step $step" || bad "$keys: restarted from step '${step}', want > 0"
+  else
+    [ "$step" = 0 ] && ok "$keys: restarted from step 0" || bad "$keys: restarted from step '${step}', want 0"
+  fi
+done
 
 [ $fail -eq 0 ] && echo "restart_cli: all passed" || echo "restart_cli: FAILED"
 exit $fail
