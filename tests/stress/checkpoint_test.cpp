@@ -214,7 +214,7 @@ TEST_P(Restart, RepeatsTheContinuousRunBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, Restart,
                          ::testing::Values(RestartCase{"hydrostatic.yaml", 40, 17, false},
-                                           RestartCase{"hydrostatic-overlap.yaml", 50, 31, true},
+                                           RestartCase{"hydrostatic-overlap.yaml", 50, 31, false},  // still water: the buffer band births none
                                            RestartCase{"dam-break-overlap", 40, 25, true}),
                          [](const auto& info) {
                            std::string s = info.param.scene;
