@@ -4,11 +4,15 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
+#include "core/MachineMemory.hpp"
+#include "scene/Footprint.hpp"
 #include "scene/SceneJson.hpp"
 #include "scene/SceneLoader.hpp"
 #include "sim/Simulation.hpp"
@@ -20,26 +24,45 @@ namespace {
 
 constexpr int kOk = 0, kBadInput = 2;
 
-/// Refuses a non-empty output directory without --force; checks it can be written.
-/// With --force, removes only what an earlier run wrote there. Writes nothing on failure.
+/// Refuses a non-empty output directory without --force; with --force, removes only what an
+/// earlier run wrote there. Creates the directory and writes (and removes) a probe file in it,
+/// so that an unwritable --out is bad input and not a failure at the first output; on failure
+/// removes what it created, so nothing is left behind.
 void prepareOutput(const fs::path& out, bool force) {
   std::error_code ec;
+  const std::string o = out.string();
   if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out)) throw SceneError("--out", 0, "", out.string() + " exists and is not a directory");
-    if (!fs::is_empty(out)) {
-      if (!force)
-        throw SceneError("--out", 0, "", out.string() + " is not empty (use --force to overwrite the results in it)");
+    if (!fs::is_directory(out, ec)) throw SceneError("--out", 0, "", o + " exists and is not a directory");
+    if (!fs::is_empty(out, ec)) {
+      if (!force) throw SceneError("--out", 0, "", o + " is not empty (use --force to overwrite the results in it)");
       for (const char* f : {"probes.csv", "run.json", "particles.pvd", "vtk"}) fs::remove_all(out / f, ec);
     }
   }
-  // Probe writability without leaving anything behind.
-  fs::path probeDir = out;
-  while (!probeDir.empty() && !fs::exists(probeDir, ec)) probeDir = probeDir.parent_path();
-  if (probeDir.empty()) probeDir = ".";
-  if (!fs::is_directory(probeDir, ec))
-    throw SceneError("--out", 0, "", "cannot create " + out.string() + ": " + probeDir.string() + " is not a directory");
-  if (access(probeDir.c_str(), W_OK | X_OK) != 0)
-    throw SceneError("--out", 0, "", "cannot write into " + probeDir.string());
+  // The topmost directory this call creates, removed again on failure.
+  fs::path created, up = out;
+  while (!up.empty() && !fs::exists(up, ec)) {
+    created = up;
+    up = up.parent_path();
+  }
+  if (!up.empty() && !fs::is_directory(up, ec))
+    throw SceneError("--out", 0, "", "cannot create " + o + ": " + up.string() + " is not a directory");
+  auto undo = [&] {
+    if (!created.empty()) fs::remove_all(created, ec);
+  };
+  if (!created.empty() && !fs::create_directories(out, ec)) {
+    const std::string why = ec.message();
+    undo();
+    throw SceneError("--out", 0, "", "cannot create " + o + ": " + why);
+  }
+  const fs::path probe = out / (".overmps-write-test-" + std::to_string(::getpid()));
+  if (FILE* f = std::fopen(probe.c_str(), "w")) {
+    std::fclose(f);
+    fs::remove(probe, ec);
+  } else {
+    const std::string why = std::strerror(errno);
+    undo();
+    throw SceneError("--out", 0, "", "cannot write into " + o + ": " + why);
+  }
 }
 
 std::string eta(double s) {
@@ -94,7 +117,16 @@ int main(int argc, char** argv) {
   }
 
   if (*check) {
-    std::cout << sceneToJson(scene).dump(2) << "\n";
+    // The resolved scene, and the estimate the memory guard judged it by.
+    auto j = sceneToJson(scene);
+    auto level = [](const Footprint& f) {
+      return nlohmann::ordered_json{{"particles", f.particles()}, {"fluid", f.fluid}, {"wall", f.wall},
+                                    {"dummy", f.dummy}, {"bytes", f.bytes}};
+    };
+    j["footprint"]["coarse"] = level(estimateFootprint(scene, scene.spacing, std::nullopt));
+    if (scene.overlap) j["footprint"]["fine"] = level(estimateFootprint(scene, scene.overlap->spacing, scene.overlap->region));
+    j["footprint"]["machine_memory_bytes"] = machineMemoryBytes();
+    std::cout << j.dump(2) << "\n";
     return kOk;
   }
 

@@ -18,10 +18,11 @@ class SceneError : public std::runtime_error {
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
     std::string s = file;
-    if (line > 0) s += ":" + std::to_string(line);
+    // Appended piece by piece: g++ 12 warns (-Wrestrict, falsely) on ":" + std::to_string(line).
+    if (line > 0) s.append(":").append(std::to_string(line));
     s += ": ";
-    if (!key.empty()) s += "key '" + key + "': ";
-    return s + message;
+    if (!key.empty()) s.append("key '").append(key).append("': ");
+    return s.append(message);
   }
   std::string file_;
   int line_;

@@ -4,179 +4,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
+
+#include "core/MachineMemory.hpp"
+#include "scene/Footprint.hpp"
+#include "scene/SceneOverride.hpp"
+#include "scene/SceneReader.hpp"
+#include "scene/YamlQuotes.hpp"
 
 namespace overmps {
 namespace {
 
-/// Edit distance, for "did you mean" suggestions on misspelt keys.
-int editDistance(const std::string& a, const std::string& b) {
-  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = int(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = int(i);
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
-/// Walks the YAML tree with the key path and the file name at hand, so that every error can
-/// name file, line and key.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
-                         const std::string& msg) const {
-    int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw SceneError(line > 0 ? file_ : file_ + " (or a --set override)", line, key, msg);
-  }
-
-  /// Rejects keys of `map` that are not in `allowed`, suggesting the nearest allowed one.
-  void checkKeys(const YAML::Node& map, const std::string& path,
-                 const std::vector<std::string>& allowed) const {
-    if (!map.IsMap()) fail(map, path, "expected a mapping");
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const auto key = it->first.as<std::string>();
-      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string best;
-      int bestD = 3;
-      for (const auto& a : allowed) {
-        int d = editDistance(key, a);
-        if (d < bestD) bestD = d, best = a;
-      }
-      std::string msg = "unknown key";
-      if (!best.empty()) msg += " (did you mean '" + best + "'?)";
-      else {
-        msg += "; allowed here:";
-        for (const auto& a : allowed) msg += " " + a;
-      }
-      throw SceneError(file_, it->first.Mark().line + 1, join(path, key), msg);
-    }
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-
-  double number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a number");
-    double v;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(v)) fail(n, key, "must be finite, got '" + n.Scalar() + "'");
-    return v;
-  }
-  double positive(const YAML::Node& n, const std::string& key) const {
-    double v = number(n, key);
-    if (!(v > 0)) fail(n, key, "must be positive, got " + n.Scalar());
-    return v;
-  }
-  double nonNegative(const YAML::Node& n, const std::string& key) const {
-    double v = number(n, key);
-    if (v < 0) fail(n, key, "must not be negative, got " + n.Scalar());
-    return v;
-  }
-  int integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
-    if (!n.IsScalar()) fail(n, key, "expected an integer");
-    int v;
-    try {
-      v = n.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected an integer, got '" + n.Scalar() + "'");
-    }
-    if (v < lo || v > hi)
-      fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return v;
-  }
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected true or false");
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected true or false, got '" + n.Scalar() + "'");
-    }
-  }
-  std::string string(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a string");
-    return n.Scalar();
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& key, size_t count) const {
-    if (!n.IsSequence() || n.size() != count)
-      fail(n, key, "expected a list of " + std::to_string(count) + " numbers");
-    std::vector<double> v;
-    for (size_t i = 0; i < count; ++i) v.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
-    return v;
-  }
-  Vec3 vec3(const YAML::Node& n, const std::string& key) const {
-    auto v = numbers(n, key, 3);
-    return {v[0], v[1], v[2]};
-  }
-  Box box(const YAML::Node& n, const std::string& key) const {
-    checkKeys(n, key, {"min", "max"});
-    require(n, key, "min");
-    require(n, key, "max");
-    Box b{vec3(n["min"], key + ".min"), vec3(n["max"], key + ".max")};
-    for (int a = 0; a < 3; ++a)
-      if (!(b.max[a] > b.min[a])) fail(n, key, "max must exceed min on every axis");
-    return b;
-  }
-  void require(const YAML::Node& map, const std::string& path, const std::string& key) const {
-    if (!map[key]) fail(map, join(path, key), "missing required key");
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
-
-/// Applies one `key.path=value` override to the tree; value is parsed as YAML.
-void applyOverride(YAML::Node root, const std::string& spec) {
-  auto eq = spec.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw SceneError("--set", 0, spec, "expected key.path=value");
-  const std::string path = spec.substr(0, eq);
-  YAML::Node value;
-  try {
-    value = YAML::Load(spec.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    throw SceneError("--set", 0, path, "value is not valid YAML: " + e.msg);
-  }
-  std::vector<std::string> parts;
-  std::stringstream ss(path);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-  YAML::Node node = root;
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    const auto& p = parts[i];
-    if (node.IsSequence()) {
-      size_t idx;
-      try {
-        idx = std::stoul(p);
-      } catch (...) {
-        throw SceneError("--set", 0, path, "'" + p + "' indexes a list: use a number");
-      }
-      if (idx >= node.size()) throw SceneError("--set", 0, path, "index out of range");
-      node.reset(node[idx]);
-    } else {
-      if (!node[p]) node[p] = YAML::Node(YAML::NodeType::Map);
-      node.reset(node[p]);
-    }
-  }
-  if (node.IsSequence()) {
-    size_t idx = std::stoul(parts.back());
-    if (idx >= node.size()) throw SceneError("--set", 0, path, "index out of range");
-    node[idx] = value;
-  } else {
-    node[parts.back()] = value;
-  }
-}
+using Reader = SceneReader;
 
 void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   const std::string k = "numerics";
@@ -220,6 +65,38 @@ bool insideAnyObstacle(const Scene& s, const Vec3& p) {
                      [&](const Box& b) { return b.containsOpen(p); });
 }
 
+std::string fmt(double v, const char* f = "%.4g") {
+  char b[32];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+/// Refuses a scene whose particles would not fit: the estimate (scene/Footprint.hpp) against
+/// the machine's memory, and the particle count against the 32-bit particle indices. Blames the
+/// spacing of the level that needs the most.
+void checkFits(const Reader& r, const YAML::Node& root, const Scene& s) {
+  const Footprint coarse = estimateFootprint(s, s.spacing, std::nullopt);
+  Footprint fine;
+  if (s.overlap) fine = estimateFootprint(s, s.overlap->spacing, s.overlap->region);
+  const bool fineWorst = fine.bytes > coarse.bytes;
+  const Footprint& worst = fineWorst ? fine : coarse;
+  const std::string key = fineWorst ? "overlap.spacing" : "resolution.spacing";
+  const YAML::Node node = fineWorst ? root["overlap"]["spacing"] : root["resolution"]["spacing"];
+  const std::string what = "the " + std::string(fineWorst ? "fine" : "coarse") + " level needs about " +
+                           fmt(worst.particles(), "%.3g") + " particles (" + fmt(worst.fluid, "%.3g") +
+                           " fluid, " + fmt(worst.wall + worst.dummy, "%.3g") + " wall and dummy)";
+  const double bytes = coarse.bytes + fine.bytes, have = machineMemoryBytes();
+  if (bytes > have)
+    r.fail(node, key,
+           what + " at about " + fmt(worst.bytesPerParticle(), "%.0f") + " bytes each: " +
+               fmt(bytes / 1e9, "%.3g") + " GB in all, more than the " + fmt(have / 1e9, "%.3g") +
+               " GB of memory of this machine");
+  constexpr double kMaxIndex = std::numeric_limits<std::int32_t>::max();
+  if (worst.particles() > kMaxIndex || worst.lattice_points > kMaxIndex)
+    r.fail(node, key, what + " on a lattice of " + fmt(worst.lattice_points, "%.3g") +
+                          " points, beyond the 2^31 - 1 that 32-bit particle indices address");
+}
+
 /// Checks the relations between keys: blocks inside the tank, probes in the water's reach.
 void validate(const Reader& r, const YAML::Node& root, Scene& s) {
   const auto& t = s.tank;
@@ -259,12 +136,6 @@ void validate(const Reader& r, const YAML::Node& root, Scene& s) {
     if (h.x < t.min.x() || h.x > t.max.x() || h.y < t.min.y() || h.y > t.max.y())
       r.fail(hp[h.name], key, "probe lies outside the tank");
   }
-  // Memory guard: about 200 bytes per particle including neighbour lists.
-  const double cells = (t.size() / s.spacing).array().ceil().prod();
-  if (cells > 2.0e8)
-    r.fail(root["resolution"]["spacing"], "resolution.spacing",
-           "the tank would hold about " + std::to_string(long(cells)) +
-               " particles, beyond this solver's limit of 2e8");
   if (s.overlap) {
     const auto& o = *s.overlap;
     const auto& on = root["overlap"];
@@ -272,16 +143,29 @@ void validate(const Reader& r, const YAML::Node& root, Scene& s) {
       r.fail(on["spacing"], "overlap.spacing", "must be finer than resolution.spacing");
     if (!(t.contains(o.region.min) && t.contains(o.region.max)))
       r.fail(on["region"], "overlap.region", "region lies outside the tank");
-    if ((o.region.size().array() < 4 * s.spacing).any())
-      r.fail(on["region"], "overlap.region", "region is smaller than four coarse spacings across");
+    // Imaginary cells line the region band_layers deep from each truncated face: a narrower
+    // region would be all band and no interior.
+    const int fineCells = 2 * o.band_layers + 2;
+    for (int a = 0; a < 3; ++a) {
+      const std::string axis(1, "xyz"[a]);
+      const double w = o.region.size()[a];
+      if (w < 4 * s.spacing)
+        r.fail(on["region"], "overlap.region",
+               "region is smaller than four coarse spacings across (" + fmt(w) + " m along " + axis + ")");
+      if (w < fineCells * o.spacing)
+        r.fail(on["region"], "overlap.region",
+               "region is smaller than 2 band_layers + 2 = " + std::to_string(fineCells) +
+                   " fine spacings across (" + fmt(w) + " m along " + axis + ")");
+    }
   }
+  checkFits(r, root, s);
 }
 
 Scene parse(YAML::Node root, const std::string& file, const std::vector<std::string>& overrides) {
   Reader r(file);
   if (!root.IsDefined() || root.IsNull()) throw SceneError(file, 0, "", "the scene is empty");
   if (!root.IsMap()) r.fail(root, "", "a scene is a mapping of keys");
-  for (const auto& o : overrides) applyOverride(root, o);
+  for (const auto& o : overrides) r.overridden(applyOverride(root, o, file), o);
 
   r.checkKeys(root, "",
               {"name", "physics", "geometry", "fluid", "resolution", "time", "probes", "output",
@@ -292,6 +176,8 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   s.file = file;
   s.name = r.string(root["name"], "name");
   if (s.name.empty()) r.fail(root["name"], "name", "must not be empty");
+  if (std::any_of(s.name.begin(), s.name.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
+    r.fail(root["name"], "name", "must be one line without control characters");
 
   if (const auto& ph = root["physics"]) {
     r.checkKeys(ph, "physics", {"density", "viscosity", "gravity"});
@@ -345,7 +231,7 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
     if (const auto& p = pr["pressure"]) {
       if (!p.IsMap()) r.fail(p, "probes.pressure", "expected a mapping of name: [x, y, z]");
       for (auto it = p.begin(); it != p.end(); ++it) {
-        auto name = it->first.as<std::string>();
+        auto name = r.string(it->first, "probes.pressure");
         unique(it->first, name, "probes.pressure." + name);
         s.pressure_probes.push_back({name, r.vec3(it->second, "probes.pressure." + name)});
       }
@@ -353,7 +239,7 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
     if (const auto& h = pr["height"]) {
       if (!h.IsMap()) r.fail(h, "probes.height", "expected a mapping of name: [x, y]");
       for (auto it = h.begin(); it != h.end(); ++it) {
-        auto name = it->first.as<std::string>();
+        auto name = r.string(it->first, "probes.height");
         unique(it->first, name, "probes.height." + name);
         auto v = r.numbers(it->second, "probes.height." + name, 2);
         s.height_probes.push_back({name, v[0], v[1]});
@@ -402,9 +288,11 @@ Scene loadSceneFromString(const std::string& yaml, const std::string& file,
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
+  } catch (const YAML::Exception& e) {
     throw SceneError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }
+  if (const int line = unclosedQuoteLine(yaml, root))
+    throw SceneError(file, line, "", "YAML syntax error: a quoted string is never closed");
   try {
     return parse(root, file, overrides);
   } catch (const YAML::Exception& e) {
@@ -413,6 +301,8 @@ Scene loadSceneFromString(const std::string& yaml, const std::string& file,
 }
 
 Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 0, "", "is a directory, not a scene file");
   std::ifstream in(path);
   if (!in) throw SceneError(path, 0, "", "cannot read the scene file");
   std::stringstream ss;
