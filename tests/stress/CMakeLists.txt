@@ -6,4 +6,13 @@ target_compile_definitions(bad_input_test PRIVATE BAD_INPUT_DIR="${CMAKE_CURRENT
 add_dependencies(bad_input_test overmps)
 # Listed when ctest runs, so a new file in bad-scenes/ is a new test without a rebuild.
 gtest_discover_tests(bad_input_test PROPERTIES LABELS stress DISCOVERY_MODE PRE_TEST)
+
+# libFuzzer on the scene loader, built by the test itself with clang++ (the default build uses
+# g++); skipped when clang++ or libFuzzer is missing.
+set(OVERMPS_FUZZ_SECONDS 60 CACHE STRING "How long ctest's scene_fuzz runs the fuzzer, s")
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME scene_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${CMAKE_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR}/fuzz ${OVERMPS_FUZZ_SECONDS} "${_eigen_inc}" $<TARGET_FILE:yaml-cpp>)
+set_tests_properties(scene_fuzz PROPERTIES LABELS "stress;fuzz" SKIP_RETURN_CODE 77
+                     TIMEOUT 600)
 # --- end bad input ---

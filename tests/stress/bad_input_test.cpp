@@ -33,6 +33,7 @@ struct Case {
   std::vector<std::string> expect, args;
   std::string out;
 };
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scene; }
 
 std::string slurp(const fs::path& f) {
   std::ifstream in(f);

@@ -23,6 +23,12 @@ namespace {
 
 using Reader = SceneReader;
 
+std::string fmt(double v, const char* f = "%.4g") {
+  char b[32];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
 void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   const std::string k = "numerics";
   r.checkKeys(n, k,
@@ -33,8 +39,13 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   auto get = [&](const char* key, double& v, auto check) {
     if (n[key]) v = (r.*check)(n[key], k + "." + key);
   };
-  get("re_number_density", num.re_number_density, &Reader::positive);
-  get("re_laplacian", num.re_laplacian, &Reader::positive);
+  // Radii in spacings: below 1 a kernel holds no neighbour; the cap keeps the lattice sums and
+  // cell ranges bounded (8 spacings already means about 2100 neighbours).
+  auto radius = [&](const char* key, double& v) {
+    if (n[key]) v = r.inRange(n[key], k + "." + key, 1.0, 8.0);
+  };
+  radius("re_number_density", num.re_number_density);
+  radius("re_laplacian", num.re_laplacian);
   get("gamma", num.gamma, &Reader::nonNegative);
   get("surface_threshold", num.surface_threshold, &Reader::positive);
   get("surface_density_ratio", num.surface_density_ratio, &Reader::nonNegative);
@@ -43,7 +54,7 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   get("collision_distance", num.collision_distance, &Reader::nonNegative);
   get("restitution", num.restitution, &Reader::nonNegative);
   get("max_speed", num.max_speed, &Reader::positive);
-  get("probe_radius", num.probe_radius, &Reader::positive);
+  if (n["probe_radius"]) num.probe_radius = r.inRange(n["probe_radius"], k + ".probe_radius", 0.5, 8.0);
   if (n["ppe_max_iterations"])
     num.ppe_max_iterations = r.integer(n["ppe_max_iterations"], k + ".ppe_max_iterations", 1, 1000000);
   if (n["wall_layers"]) num.wall_layers = r.integer(n["wall_layers"], k + ".wall_layers", 2, 8);
@@ -56,8 +67,6 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
       r.fail(n["gradient"], k + ".gradient", "must be 'minimum', 'conservative' or 'difference'");
   }
   if (num.gamma > 1) r.fail(n["gamma"], k + ".gamma", "must lie in [0, 1]");
-  if (num.re_number_density < 1.0 || num.re_laplacian < 1.0)
-    r.fail(n, k, "kernel radii below 1 spacing have no neighbours");
 }
 
 bool insideAnyObstacle(const Scene& s, const Vec3& p) {
@@ -65,11 +74,6 @@ bool insideAnyObstacle(const Scene& s, const Vec3& p) {
                      [&](const Box& b) { return b.containsOpen(p); });
 }
 
-std::string fmt(double v, const char* f = "%.4g") {
-  char b[32];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 /// Refuses a scene whose particles would not fit: the estimate (scene/Footprint.hpp) against
 /// the machine's memory, and the particle count against the 32-bit particle indices. Blames the
@@ -176,8 +180,6 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   s.file = file;
   s.name = r.string(root["name"], "name");
   if (s.name.empty()) r.fail(root["name"], "name", "must not be empty");
-  if (std::any_of(s.name.begin(), s.name.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
-    r.fail(root["name"], "name", "must be one line without control characters");
 
   if (const auto& ph = root["physics"]) {
     r.checkKeys(ph, "physics", {"density", "viscosity", "gravity"});
@@ -226,6 +228,8 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
     std::set<std::string> names;
     auto unique = [&](const YAML::Node& key, const std::string& name, const std::string& path) {
       if (name == "time") r.fail(key, path, "'time' is reserved for the first column of probes.csv");
+      if (name.empty() || name.find_first_of(",\"") != std::string::npos)
+        r.fail(key, path, "a probe name is a column of probes.csv: not empty, no comma or quote");
       if (!names.insert(name).second) r.fail(key, path, "probe name used twice");
     };
     if (const auto& p = pr["pressure"]) {
@@ -250,6 +254,11 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   if (const auto& out = root["output"]) {
     r.checkKeys(out, "output", {"vtk_interval"});
     if (out["vtk_interval"]) s.vtk_interval = r.nonNegative(out["vtk_interval"], "output.vtk_interval");
+    constexpr double kMaxFrames = 1e5;
+    if (s.vtk_interval > 0 && s.end_time / s.vtk_interval > kMaxFrames)
+      r.fail(out["vtk_interval"], "output.vtk_interval",
+             "would write " + fmt(s.end_time / s.vtk_interval, "%.3g") + " VTK frames up to time.end, more than " +
+                 fmt(kMaxFrames, "%.0f"));
   }
   if (const auto& num = root["numerics"]) readNumerics(r, num, s.numerics);
 
@@ -261,7 +270,10 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
     o.spacing = r.positive(ov["spacing"], "overlap.spacing");
     o.region = r.box(ov["region"], "overlap.region");
     if (ov["band_layers"]) o.band_layers = r.integer(ov["band_layers"], "overlap.band_layers", 1, 10);
-    if (ov["chi0"]) o.chi0 = r.positive(ov["chi0"], "overlap.chi0");
+    if (ov["chi0"]) {
+      o.chi0 = r.number(ov["chi0"], "overlap.chi0");
+      if (!(o.chi0 > 0 && o.chi0 < 1)) r.fail(ov["chi0"], "overlap.chi0", "a covered fraction: must lie in (0, 1)");
+    }
     if (ov["hydrostatic_sampling"])
       o.hydrostatic_sampling = r.boolean(ov["hydrostatic_sampling"], "overlap.hydrostatic_sampling");
     if (ov["virtual_neighbour"]) {

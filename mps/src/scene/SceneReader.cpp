@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace overmps {
 namespace {
@@ -24,6 +25,25 @@ int editDistance(const std::string& a, const std::string& b) {
 bool within(const std::string& key, const std::string& path) {
   return key.compare(0, path.size(), path) == 0 &&
          (key.size() == path.size() || key[path.size()] == '.' || key[path.size()] == '[');
+}
+
+/// True when s is well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF).
+bool validUtf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int n = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xe ? 2 : (c >> 3) == 0x1e ? 3 : -1;
+    if (n < 0 || i + n >= s.size()) return false;
+    unsigned cp = n == 0 ? c : c & (0x3f >> n);
+    for (int k = 1; k <= n; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d >> 6) != 0x2) return false;
+      cp = (cp << 6) | (d & 0x3f);
+    }
+    static const unsigned least[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < least[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
+    i += n + 1;
+  }
+  return true;
 }
 
 int lineOf(const YAML::Node& node) {
@@ -102,6 +122,16 @@ double SceneReader::nonNegative(const YAML::Node& n, const std::string& key) con
   return v;
 }
 
+double SceneReader::inRange(const YAML::Node& n, const std::string& key, double lo, double hi) const {
+  const double v = number(n, key);
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream m;
+    m << "must be in [" << lo << ", " << hi << "], got " << n.Scalar();
+    fail(n, key, m.str());
+  }
+  return v;
+}
+
 int SceneReader::integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
   if (!n.IsScalar()) fail(n, key, "expected an integer");
   int v;
@@ -125,7 +155,12 @@ bool SceneReader::boolean(const YAML::Node& n, const std::string& key) const {
 
 std::string SceneReader::string(const YAML::Node& n, const std::string& key) const {
   if (!n.IsScalar()) fail(n, key, "expected a string");
-  return n.Scalar();
+  const std::string& v = n.Scalar();
+  // Names end up in run.json, probes.csv and the log: text on one line.
+  if (!validUtf8(v)) fail(n, key, "is not valid UTF-8 text");
+  if (std::any_of(v.begin(), v.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
+    fail(n, key, "must be one line without control characters");
+  return v;
 }
 
 std::vector<double> SceneReader::numbers(const YAML::Node& n, const std::string& key, std::size_t count) const {

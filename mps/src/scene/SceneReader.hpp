@@ -32,6 +32,7 @@ class SceneReader {
   double number(const YAML::Node& n, const std::string& key) const;  ///< finite
   double positive(const YAML::Node& n, const std::string& key) const;
   double nonNegative(const YAML::Node& n, const std::string& key) const;
+  double inRange(const YAML::Node& n, const std::string& key, double lo, double hi) const;  ///< [lo, hi]
   int integer(const YAML::Node& n, const std::string& key, int lo, int hi) const;
   bool boolean(const YAML::Node& n, const std::string& key) const;
   std::string string(const YAML::Node& n, const std::string& key) const;
