@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -106,14 +107,20 @@ int main(int argc, char** argv) {
   try {
     scene = loadScene(scenePath, sets);
     if (*run) {
-      if (app.got_subcommand(run) && run->count("--end-time") && !(endTime > 0))
-        throw SceneError("--end-time", 0, "", "must be positive");
-      if (run->count("--threads") && threads < 1) throw SceneError("--threads", 0, "", "must be at least 1");
+      if (run->count("--end-time") && !(endTime > 0 && std::isfinite(endTime)))
+        throw SceneError("--end-time", 0, "", "must be a positive, finite time");
+      // More threads than this is no test of anything and may fail to start.
+      constexpr int kMaxThreads = 1024;
+      if (run->count("--threads") && (threads < 1 || threads > kMaxThreads))
+        throw SceneError("--threads", 0, "", "must be in [1, " + std::to_string(kMaxThreads) + "]");
       prepareOutput(outDir, force);
     }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "overmps: error: %s\n", e.what());
     return kBadInput;
+  } catch (const std::exception& e) {  // a fault of ours, not of the input: say so
+    std::fprintf(stderr, "overmps: internal error while reading %s: %s\n", scenePath.c_str(), e.what());
+    return 1;
   }
 
   if (*check) {

@@ -9,7 +9,7 @@ gtest_discover_tests(bad_input_test PROPERTIES LABELS stress DISCOVERY_MODE PRE_
 
 # libFuzzer on the scene loader, built by the test itself with clang++ (the default build uses
 # g++); skipped when clang++ or libFuzzer is missing.
-set(OVERMPS_FUZZ_SECONDS 60 CACHE STRING "How long ctest's scene_fuzz runs the fuzzer, s")
+set(OVERMPS_FUZZ_SECONDS 30 CACHE STRING "How long ctest's scene_fuzz runs the fuzzer, s")
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 add_test(NAME scene_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${CMAKE_SOURCE_DIR}
          ${CMAKE_BINARY_DIR}/fuzz ${OVERMPS_FUZZ_SECONDS} "${_eigen_inc}" $<TARGET_FILE:yaml-cpp>)

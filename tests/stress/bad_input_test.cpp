@@ -150,18 +150,20 @@ INSTANTIATE_TEST_SUITE_P(Cases, BadScene, testing::ValuesIn(allCases()),
                          });
 
 // The expectations cannot quietly degrade: a fault in the scene names the file and a line
-// (except an empty scene, which has none), an output fault names the --out path.
+// (except an empty scene, which has none) or the --set override, an output fault names the
+// --out path, a faulty option names the option.
 TEST(BadSceneCases, AtLeastTwentyFiveAndEachNamesFileAndLine) {
   const auto cases = allCases();
   EXPECT_GE(cases.size(), 25u);
   const std::regex fileLine(R"(\{scene\}:[0-9]+:)"), fileSet(R"(\{scene\} \(--set )");
   for (const auto& c : cases) {
     const bool any = std::any_of(c.expect.begin(), c.expect.end(), [&](const std::string& e) {
-      if (!c.out.empty()) return e.find("{out}") != std::string::npos || e.find("cannot write into") != std::string::npos;
+      if (!c.out.empty()) return e.find("{out}") != std::string::npos;
+      if (!c.args.empty() && c.args[0] != "--set") return e.rfind(c.args[0] + ": ", 0) == 0;
       if (c.name == "empty") return e.find("{scene}: ") == 0;
       return std::regex_search(e, fileLine) || std::regex_search(e, fileSet);
     });
-    EXPECT_TRUE(any) << c.name << ": no expectation names " << (c.out.empty() ? "file and line" : "the --out path");
+    EXPECT_TRUE(any) << c.name << ": no expectation names the file and line, the override, the option or --out";
   }
 }
 

@@ -1,6 +1,10 @@
 #include "scene/SceneLoader.hpp"
 
 #include <yaml-cpp/yaml.h>
+#if __has_include(<yaml-cpp/depthguard.h>)
+#include <yaml-cpp/depthguard.h>  // yaml-cpp >= 0.7: a nesting limit instead of a stack overflow
+#define OVERMPS_YAML_DEPTH_GUARD 1
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -300,6 +304,11 @@ Scene loadSceneFromString(const std::string& yaml, const std::string& file,
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
+#ifdef OVERMPS_YAML_DEPTH_GUARD
+  } catch (const YAML::DeepRecursion& e) {
+    throw SceneError(file, e.mark.line + 1, "",
+                     "YAML syntax error: nested more than " + std::to_string(e.depth() - 1) + " levels deep");
+#endif
   } catch (const YAML::Exception& e) {
     throw SceneError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }

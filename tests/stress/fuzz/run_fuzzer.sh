@@ -16,15 +16,25 @@ echo 'extern "C" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long)
 
 cd "$src"
 bin=$out/scene_fuzzer
-dirs=(mps/src/scene mps/src/core mps/src/geometry mps/src/level tests/stress/fuzz)
+dirs=(mps/src/scene mps/src/core mps/src/geometry mps/src/level mps/src/operators tests/stress/fuzz)
 if [ ! -x "$bin" ] || [ -n "$(find "${dirs[@]}" -newer "$bin" -print -quit)" ]; then
   incs=(-Imps/src)
   IFS=';' read -ra e <<<"$eigen"
   for d in "${e[@]}"; do incs+=(-isystem "$d"); done
   echo "building $bin"
-  "$cxx" -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-    "${incs[@]}" mps/src/scene/*.cpp mps/src/core/*.cpp mps/src/geometry/ParticleGenerator.cpp mps/src/level/Particles.cpp \
-    tests/stress/fuzz/scene_fuzzer.cpp "$yamllib" -o "$bin"
+  flags=(-std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined "${incs[@]}")
+  srcs=(mps/src/scene/*.cpp mps/src/core/*.cpp mps/src/geometry/ParticleGenerator.cpp
+        mps/src/level/Particles.cpp mps/src/operators/LevelConstants.cpp tests/stress/fuzz/scene_fuzzer.cpp)
+  # One compiler per source, all at once: the build is most of this test's time.
+  mkdir -p "$out/obj"
+  objs=() pids=()
+  for f in "${srcs[@]}"; do
+    o=$out/obj/$(echo "$f" | tr / _).o
+    objs+=("$o")
+    "$cxx" "${flags[@]}" -c "$f" -o "$o" & pids+=($!)
+  done
+  for p in "${pids[@]}"; do wait "$p"; done
+  "$cxx" "${flags[@]}" "${objs[@]}" "$yamllib" -o "$bin"
 fi
 # Seeds are copied so that what the fuzzer adds stays in the build tree.
 mkdir -p "$out/corpus" "$out/seeds"

@@ -2,7 +2,8 @@
 // by a NUL byte and --set overrides, one a line. Whatever the input, the loader must either
 // return a scene or throw a SceneError whose message starts with the file name; any other
 // exception, a crash or a sanitizer report is a finding. A scene that loads is printed
-// (sceneToJson) and, when small, its particles are generated, as a run would first do.
+// (sceneToJson), its lattice constants computed and, when small, its particles generated, as a
+// run would first do.
 #include <cstdint>
 #include <cstdlib>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "geometry/ParticleGenerator.hpp"
+#include "operators/LevelConstants.hpp"
 #include "scene/Footprint.hpp"
 #include "scene/SceneJson.hpp"
 #include "scene/SceneLoader.hpp"
@@ -32,9 +34,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const Scene s = loadSceneFromString(yaml, "fuzz.yaml", sets);
     (void)sceneToJson(s).dump();
-    const auto f = estimateFootprint(s, s.spacing, std::nullopt);
-    if (f.lattice_points < 2e4)
-      (void)generateParticles({s.tank, s.open_top, s.obstacles, s.fluid, s.spacing, s.numerics.wall_layers, {}});
+    const auto& n = s.numerics;
+    (void)LevelConstants::make(s.spacing, n.re_number_density, n.re_laplacian);
+    if (s.overlap) (void)estimateFootprint(s, s.overlap->spacing, s.overlap->region);
+    if (estimateFootprint(s, s.spacing, std::nullopt).lattice_points < 2e4)
+      (void)generateParticles({s.tank, s.open_top, s.obstacles, s.fluid, s.spacing, n.wall_layers, {}});
   } catch (const SceneError& e) {
     if (std::string(e.what()).rfind("fuzz.yaml", 0) != 0) {
       std::fprintf(stderr, "SceneError without the file name: %s\n", e.what());
