@@ -25,15 +25,13 @@
 namespace overmps {
 namespace {
 
-using Reader = SceneReader;
-
 std::string fmt(double v, const char* f = "%.4g") {
   char b[32];
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
 
-void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
+void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
   const std::string k = "numerics";
   r.checkKeys(n, k,
               {"re_number_density", "re_laplacian", "gamma", "surface_threshold",
@@ -50,14 +48,14 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   };
   radius("re_number_density", num.re_number_density);
   radius("re_laplacian", num.re_laplacian);
-  get("gamma", num.gamma, &Reader::nonNegative);
-  get("surface_threshold", num.surface_threshold, &Reader::positive);
-  get("surface_density_ratio", num.surface_density_ratio, &Reader::nonNegative);
-  get("ppe_tolerance", num.ppe_tolerance, &Reader::positive);
-  get("compressibility", num.compressibility, &Reader::nonNegative);
-  get("collision_distance", num.collision_distance, &Reader::nonNegative);
-  get("restitution", num.restitution, &Reader::nonNegative);
-  get("max_speed", num.max_speed, &Reader::positive);
+  get("gamma", num.gamma, &SceneReader::nonNegative);
+  get("surface_threshold", num.surface_threshold, &SceneReader::positive);
+  get("surface_density_ratio", num.surface_density_ratio, &SceneReader::nonNegative);
+  get("ppe_tolerance", num.ppe_tolerance, &SceneReader::positive);
+  get("compressibility", num.compressibility, &SceneReader::nonNegative);
+  get("collision_distance", num.collision_distance, &SceneReader::nonNegative);
+  get("restitution", num.restitution, &SceneReader::nonNegative);
+  get("max_speed", num.max_speed, &SceneReader::positive);
   if (n["probe_radius"]) num.probe_radius = r.inRange(n["probe_radius"], k + ".probe_radius", 0.5, 8.0);
   if (n["ppe_max_iterations"])
     num.ppe_max_iterations = r.integer(n["ppe_max_iterations"], k + ".ppe_max_iterations", 1, 1000000);
@@ -82,7 +80,7 @@ bool insideAnyObstacle(const Scene& s, const Vec3& p) {
 /// Refuses a scene whose particles would not fit: the estimate (scene/Footprint.hpp) against
 /// the machine's memory, and the particle count against the 32-bit particle indices. Blames the
 /// spacing of the level that needs the most.
-void checkFits(const Reader& r, const YAML::Node& root, const Scene& s) {
+void checkFits(const SceneReader& r, const YAML::Node& root, const Scene& s) {
   const Footprint coarse = estimateFootprint(s, s.spacing, std::nullopt);
   Footprint fine;
   if (s.overlap) fine = estimateFootprint(s, s.overlap->spacing, s.overlap->region);
@@ -106,7 +104,7 @@ void checkFits(const Reader& r, const YAML::Node& root, const Scene& s) {
 }
 
 /// Checks the relations between keys: blocks inside the tank, probes in the water's reach.
-void validate(const Reader& r, const YAML::Node& root, Scene& s) {
+void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
   const auto& t = s.tank;
   for (size_t i = 0; i < s.obstacles.size(); ++i) {
     const auto& o = s.obstacles[i];
@@ -170,7 +168,7 @@ void validate(const Reader& r, const YAML::Node& root, Scene& s) {
 }
 
 Scene parse(YAML::Node root, const std::string& file, const std::vector<std::string>& overrides) {
-  Reader r(file);
+  SceneReader r(file);
   if (!root.IsDefined() || root.IsNull()) throw SceneError(file, 0, "", "the scene is empty");
   if (!root.IsMap()) r.fail(root, "", "a scene is a mapping of keys");
   for (const auto& o : overrides) r.overridden(applyOverride(root, o, file), o);

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds the scene-loader fuzzer (scene_fuzzer.cpp) with clang++ -fsanitize=fuzzer,address,
 # undefined straight from the loader's sources, and runs it for a bounded time over a seed
-# corpus: the shipped scenes, the bad-input base and the bad scenes. Fails on any finding (the
-# reproducer is left as BUILD/fuzz/crash-*); exits 77 (ctest: skipped) when clang++ or
-# libFuzzer is missing.
+# corpus: the shipped scenes, the bad-input base, the bad scenes and fuzz/seeds (scenes with
+# --set overrides after a NUL byte). Fails on any finding (the reproducer is left as
+# OUT_DIR/crash-*); exits 77 (ctest: skipped) when clang++ or libFuzzer is missing.
 # Usage: run_fuzzer.sh SOURCE_DIR OUT_DIR SECONDS EIGEN_INCLUDE_DIRS YAML_CPP_LIBRARY
 set -euo pipefail
 src=$1 out=$2 secs=$3 eigen=$4 yamllib=$5
@@ -38,7 +38,7 @@ if [ ! -x "$bin" ] || [ -n "$(find "${dirs[@]}" -newer "$bin" -print -quit)" ]; 
 fi
 # Seeds are copied so that what the fuzzer adds stays in the build tree.
 mkdir -p "$out/corpus" "$out/seeds"
-cp mps/cases/*.yaml tests/stress/*.yaml tests/stress/bad-scenes/*.yaml "$out/seeds/"
+cp mps/cases/*.yaml tests/stress/*.yaml tests/stress/bad-scenes/*.yaml tests/stress/fuzz/seeds/* "$out/seeds/"
 echo "fuzzing for $secs s (log: $out/fuzz.log)"
 rc=0
 "$bin" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
