@@ -94,6 +94,8 @@ class BadScene : public testing::TestWithParam<Case> {};
 TEST_P(BadScene, ExitsTwoNamingTheFaultAndWritesNothing) {
   const Case& c = GetParam();
   ASSERT_FALSE(c.expect.empty()) << c.scene << " states no '# expect:' fragment";
+  if (c.out == "read-only" && ::geteuid() == 0)
+    GTEST_SKIP() << "root may write into a read-only directory; out-in-proc covers unwritable output as root";
   const fs::path tmp = fs::temp_directory_path() / ("overmps_bad_" + std::to_string(::getpid())) / c.name;
   fs::remove_all(tmp);
   fs::create_directories(tmp);
@@ -104,8 +106,6 @@ TEST_P(BadScene, ExitsTwoNamingTheFaultAndWritesNothing) {
     std::ofstream(guard) << "not a directory\n";
     out = guard / "out";
   } else if (c.out == "read-only") {
-    if (::geteuid() == 0)
-      GTEST_SKIP() << "root may write into a read-only directory; out-in-proc covers unwritable output as root";
     fs::create_directories(tmp / "ro");
     fs::permissions(tmp / "ro", fs::perms::owner_read | fs::perms::owner_exec);
     out = tmp / "ro" / "out";
@@ -142,6 +142,8 @@ TEST_P(BadScene, ExitsTwoNamingTheFaultAndWritesNothing) {
   }
   if (c.out == "read-only") fs::permissions(tmp / "ro", fs::perms::owner_all);
   fs::remove_all(tmp);
+  std::error_code ec;
+  fs::remove(tmp.parent_path(), ec);  // when empty: ctest runs each case in a process of its own
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadScene, testing::ValuesIn(allCases()),
