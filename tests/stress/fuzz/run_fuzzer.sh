@@ -5,6 +5,7 @@
 # --set overrides after a NUL byte). Fails on any finding (the reproducer is left as
 # OUT_DIR/crash-*); exits 77 (ctest: skipped) when clang++ or libFuzzer is missing.
 # Usage: run_fuzzer.sh SOURCE_DIR OUT_DIR SECONDS EIGEN_INCLUDE_DIRS YAML_CPP_LIBRARY
+# (OVERMPS_FUZZ_CXX: the compiler, default clang++)
 set -euo pipefail
 src=$1 out=$2 secs=$3 eigen=$4 yamllib=$5
 cxx=${OVERMPS_FUZZ_CXX:-clang++}
@@ -41,8 +42,10 @@ mkdir -p "$out/corpus" "$out/seeds"
 cp mps/cases/*.yaml tests/stress/*.yaml tests/stress/bad-scenes/*.yaml tests/stress/fuzz/seeds/* "$out/seeds/"
 echo "fuzzing for $secs s (log: $out/fuzz.log)"
 rc=0
-"$bin" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+# libFuzzer's own exit code for a finding is 77, which ctest would take for "skipped".
+"$bin" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -error_exitcode=1 -timeout_exitcode=1 \
   -dict=tests/stress/fuzz/scene.dict -artifact_prefix="$out/" -print_final_stats=1 \
   "$out/corpus" "$out/seeds" >"$out/fuzz.log" 2>&1 || rc=$?
 tail -40 "$out/fuzz.log"
+[ "$rc" -eq 77 ] && rc=1
 exit "$rc"
