@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 // Bound on the fine-volume drift of the overlapping dam break (run.json overlap.volume_drift.max_abs),
 // set from the measurement in the README (section "Overlapping MPS").
-constexpr double OVERLAP_DRIFT_BOUND = 0.15;  // measured 0.075 (kleefsman-opt to 0.6 s)
+constexpr double OVERLAP_DRIFT_BOUND = 0.15;  // measured 0.075 (paper band), 0.072 (buffer band): kleefsman-opt to 0.6 s
 
 namespace {
 const std::string kBin = OVERMPS_BIN;
