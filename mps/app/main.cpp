@@ -258,8 +258,12 @@ int main(int argc, char** argv) {
     const int rc = sim.run(outDir, end, progress);
     if (tty) std::fprintf(stderr, "\n");
     if (rc == 3)
-      spdlog::error("the run diverged at t = {:.5f} s (NaN or speed above numerics.max_speed = {} m/s); "
-                    "the last good state is in {}", sim.time(), scene.numerics.max_speed, outDir);
+      spdlog::error("the run diverged at t = {:.5f} s ({}); the last good state is in {}", sim.time(),
+                    sim.divergence() == "out_of_tank" ? "a fluid particle beyond the wall layers"
+                    : sim.divergence() == "nan"       ? "a NaN or infinite speed"
+                                                      : fmt::format("a speed above numerics.max_speed = {} m/s",
+                                                                    scene.numerics.max_speed),
+                    outDir);
     else if (rc == Simulation::kInterrupted) {
       spdlog::warn("stopped by signal {} at t = {:.5f} s; continue with: overmps run --restart {}", stopSignal(),
                    sim.time(), outDir);

@@ -32,7 +32,7 @@ Simulation::Simulation(const Scene& scene)
     fine_->setHooks(coupling_.get());
     coupling_->sampleCoarse(1);
     fine_->prepare();
-    stats_.fine_fluid_max = fine_->particles().count(Kind::Fluid);
+    stats_.fine_fluid_max = stats_.fine_fluid_initial = fine_->particles().count(Kind::Fluid);
   }
 }
 
@@ -100,8 +100,15 @@ bool Simulation::step(double dt) {
   if (ok && fine_) {
     coupling_->sampleCoarse(1);
     ok = stepFine(dt);
-    if (ok) umax = std::max(umax, fine_->maxFluidSpeed());
+    umax = std::max(umax, fine_->maxFluidSpeed());
   }
+  divergence_ = ok ? "" : std::isfinite(umax) ? "speed" : "nan";
+  const Strays strays_now = ok ? strays() : Strays{};
+  if (strays_now.out_of_tank > 0) {
+    ok = false, divergence_ = "out_of_tank";
+    stats_.escaped = strays_now.out_of_tank, stats_.escaped_at = strays_now.escaped_at;
+  }
+  if (ok && strays_now.over_rim > 0) removeOverRim();
   if (!ok) {
     coarse_->particles() = backup;
     coarse_->rebuildNeighbors();
@@ -120,7 +127,7 @@ bool Simulation::step(double dt) {
   stats_.ppe_unconverged += !st.ppe.converged;
   stats_.dt_min = std::min(stats_.dt_min, dt);
   stats_.dt_max = std::max(stats_.dt_max, dt);
-  stats_.max_speed = std::max(stats_.max_speed, umax);
+  recordExtremes(umax, strays_now);
   stats_.collisions += st.collisions;
   stats_.particle_steps += double(coarse_->particles().size());
   if (fine_) {
@@ -137,24 +144,96 @@ bool Simulation::step(double dt) {
   return true;
 }
 
-std::size_t Simulation::penetrations() const {
+namespace {
+/// How far x lies past the fluid domain's face: its distance to the tank box when outside it,
+/// else the shortest way out of the obstacle holding it (faces on the tank's boundary aside).
+double depthPastFace(const Box& tank, const std::vector<Box>& obstacles, const Vec3& x) {
+  const Vec3 out = (tank.min - x).cwiseMax(x - tank.max).cwiseMax(0.0);
+  if (out.squaredNorm() > 0) return out.norm();
+  double depth = 0;
+  for (const auto& o : obstacles) {
+    if (!o.containsOpen(x)) continue;
+    double d = INFINITY;
+    for (int a = 0; a < 3; ++a) {
+      if (o.min[a] > tank.min[a]) d = std::min(d, x[a] - o.min[a]);
+      if (o.max[a] < tank.max[a]) d = std::min(d, o.max[a] - x[a]);
+    }
+    depth = std::max(depth, d);
+  }
+  return depth;
+}
+}  // namespace
+
+Strays Simulation::strays() const {
   GeometrySpec g{scene_.tank, scene_.open_top, scene_.obstacles, {}, scene_.spacing, 0, {}};
   if (scene_.open_top) g.tank.max.z() = INFINITY;
+  Strays s;
+  for (const Level* l : levels()) {
+    // The wall and dummy layers end wall_layers spacings out from the tank (and at the top of
+    // an open tank): a fluid particle beyond them below the rim went through a wall, one above
+    // the rim left over it.
+    Box shell = scene_.tank;
+    shell.min.array() -= scene_.numerics.wall_layers * l->spacing();
+    shell.max.array() += scene_.numerics.wall_layers * l->spacing();
+    if (scene_.open_top) shell.max.z() = INFINITY;
+    const auto& p = l->particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != Kind::Fluid) continue;
+      if (scene_.open_top && p.pos[i].z() > scene_.tank.max.z()) {
+        ++(shell.contains(p.pos[i]) ? s.above_roof : s.over_rim);
+        continue;
+      }
+      if (inFluidDomain(g, p.pos[i])) continue;
+      if (shell.contains(p.pos[i]))
+        ++s.in_walls;
+      else if (s.out_of_tank++ == 0)
+        s.escaped_at = p.pos[i];
+      s.depth = std::max(s.depth, depthPastFace(g.tank, scene_.obstacles, p.pos[i]));
+    }
+  }
+  return s;
+}
+
+/// Removes the coarse fluid particles above an open top and beyond the walls (they left the
+/// tank over its rim and would fall outside for ever), counting them. (A fine particle there
+/// is outside the region: the coupling removes it.)
+void Simulation::removeOverRim() {
+  auto& p = coarse_->particles();
+  Box shell = scene_.tank;
+  shell.min.array() -= scene_.numerics.wall_layers * scene_.spacing;
+  shell.max.array() += scene_.numerics.wall_layers * scene_.spacing;
+  shell.max.z() = INFINITY;
+  std::vector<std::uint8_t> gone(p.size(), 0);
   std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid && p.pos[i].z() > scene_.tank.max.z() && !shell.contains(p.pos[i]))
+      gone[i] = 1, ++n;
+  if (n == 0) return;
+  p.erase(gone);
+  coarse_->rebuildNeighbors();
+  stats_.over_rim += n;
+}
+
+std::size_t Simulation::penetrations() const {
+  const Strays s = strays();
+  return s.in_walls + s.out_of_tank;
+}
+
+std::size_t Simulation::aboveRoof() const { return strays().above_roof; }
+
+/// Largest speed and pressure so far and when; the most fluid particles in walls and above the
+/// roof at once.
+void Simulation::recordExtremes(double umax, const Strays& s) {
+  if (umax > stats_.max_speed) stats_.max_speed = umax, stats_.max_speed_time = time_;
   for (const Level* l : levels()) {
     const auto& p = l->particles();
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.kind[i] == Kind::Fluid && !inFluidDomain(g, p.pos[i])) ++n;
+      if (p.kind[i] == Kind::Fluid && p.p[i] > stats_.max_pressure)
+        stats_.max_pressure = p.p[i], stats_.max_pressure_time = time_;
   }
-  return n;
-}
-
-std::size_t Simulation::aboveRoof() const {
-  const auto& p = coarse_->particles();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fluid && p.pos[i].z() > scene_.tank.max.z()) ++n;
-  return n;
+  stats_.max_penetrations = std::max(stats_.max_penetrations, s.in_walls + s.out_of_tank);
+  stats_.max_above_roof = std::max(stats_.max_above_roof, s.above_roof);
+  stats_.max_penetration_depth = std::max(stats_.max_penetration_depth, s.depth);
 }
 
 nlohmann::ordered_json Simulation::summary(const std::string& status, double wall_s, double cpu_s,
@@ -179,7 +258,10 @@ nlohmann::ordered_json Simulation::summary(const std::string& status, double wal
                          {"max", stats_.ppe_iterations_max},
                          {"unconverged_steps", stats_.ppe_unconverged}};
   j["dt"] = {{"min", stats_.steps ? stats_.dt_min : 0.0}, {"max", stats_.dt_max}};
-  j["max_speed"] = stats_.max_speed;
+  j["max_speed"] = stats_.max_speed;  // in still water: the largest spurious speed
+  j["max_speed_time"] = stats_.max_speed_time;
+  j["max_pressure"] = stats_.max_pressure;  // of any fluid particle
+  j["max_pressure_time"] = stats_.max_pressure_time;
   j["collisions"] = stats_.collisions;
   std::size_t inside = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -187,8 +269,26 @@ nlohmann::ordered_json Simulation::summary(const std::string& status, double wal
   j["fluid_volume"] = {{"initial", initial_volume_},
                        {"final", double(inside) * l3},
                        {"final_all", double(fluid) * l3}};
-  j["penetrations"] = {{"final", penetrations()}, {"max", stats_.max_penetrations}};
-  j["above_roof"] = aboveRoof();
+  if (!divergence_.empty()) {
+    j["diverged"] = {{"reason", divergence_}, {"time", time_}};
+    const Vec3& x = stats_.escaped_at;
+    if (divergence_ == "out_of_tank") j["diverged"]["where"] = {x.x(), x.y(), x.z()};
+  }
+  const Strays s = strays();
+  j["penetrations"] = {{"final", s.in_walls + s.out_of_tank},
+                       {"max", stats_.max_penetrations},
+                       {"max_depth", stats_.max_penetration_depth}};
+  j["above_roof"] = s.above_roof;
+  // Where the water is: coarse particles that left over the rim are removed and counted
+  // (fluid.final == fluid.initial - over_rim); a particle beyond the wall layers below the rim
+  // stops the run (out_of_tank: how many in the step that was undone); fine particles that
+  // leave the region are removed, the coarse level holding that water.
+  j["lost"] = {{"fluid", {{"initial", initial_fluid_}, {"final", fluid}}},
+               {"over_rim", stats_.over_rim},
+               {"in_walls", {{"final", s.in_walls}, {"max", stats_.max_penetrations}}},
+               {"above_roof", {{"final", s.above_roof}, {"max", stats_.max_above_roof}}},
+               {"out_of_tank", stats_.escaped},
+               {"fine_removed", stats_.removals}};
   const auto& t = coarse_->times();
   j["phase_times_s"] = {{"explicit", t.explicit_s},
                         {"neighbors", t.neighbors_s},
@@ -204,7 +304,8 @@ nlohmann::ordered_json Simulation::summary(const std::string& status, double wal
         {"spacing", scene_.overlap->spacing},
         {"imaginary_cells", coupling_->cells()},
         {"inflow_cells", coupling_->inflowCells()},
-        {"fine_particles", {{"fluid_max", stats_.fine_fluid_max},
+        {"fine_particles", {{"fluid_initial", stats_.fine_fluid_initial},
+                            {"fluid_max", stats_.fine_fluid_max},
                             {"fluid_final", f.count(Kind::Fluid)},
                             {"wall", f.count(Kind::Wall)},
                             {"dummy", f.count(Kind::Dummy)}}},
@@ -288,7 +389,6 @@ int Simulation::run(const std::filesystem::path& out, double end_time,
       writeSummary("diverged");
       return 3;
     }
-    stats_.max_penetrations = std::max(stats_.max_penetrations, penetrations());
     sample();
     if (scene_.vtk_interval > 0 && time_ >= next_output_ - eps) frame();
     if (progress)

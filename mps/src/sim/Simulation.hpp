@@ -25,6 +25,18 @@ struct Progress {
   std::size_t particles;
 };
 
+/// Fluid particles out of their place, counted by where they are (run.json "lost"). The only
+/// coarse particles ever removed are those over the rim (counted), so these and the count of
+/// fluid particles account for all the water.
+struct Strays {
+  std::size_t in_walls = 0;     ///< outside the fluid domain, within a wall's layers or an obstacle
+  std::size_t out_of_tank = 0;  ///< beyond the wall layers: through a wall, or over the rim
+  std::size_t above_roof = 0;   ///< above an open top, over the tank or its walls
+  std::size_t over_rim = 0;     ///< above an open top, beyond the walls: left the tank
+  double depth = 0;  ///< m, the deepest of them past the fluid domain's face (tank or obstacle)
+  Vec3 escaped_at = Vec3::Zero();  ///< where the first particle beyond the wall layers is
+};
+
 /// Figures of a run, summed over its steps; written into run.json.
 struct RunStats {
   long steps = 0;
@@ -36,11 +48,18 @@ struct RunStats {
   double max_speed = 0;
   long collisions = 0;
   std::size_t max_penetrations = 0;
+  double max_penetration_depth = 0;
+  std::size_t max_above_roof = 0;
+  std::size_t over_rim = 0;  // fluid particles removed: they left over the rim of an open tank
+  std::size_t escaped = 0;   // fluid particles beyond the wall layers in the step that diverged
+  Vec3 escaped_at = Vec3::Zero();
+  double max_speed_time = 0;
+  double max_pressure = 0, max_pressure_time = 0;  // over fluid particles of every level
   double particle_steps = 0;  // sum over steps of all particles of the levels
   // Fine level (overlap) only:
   long fine_substeps = 0;
   long births = 0, removals = 0;
-  std::size_t fine_fluid_max = 0;
+  std::size_t fine_fluid_max = 0, fine_fluid_initial = 0;
   double volume_drift_max = 0;  // max |V_fine - V_coarse,region| / V_coarse,region
   std::vector<std::array<double, 5>> history;  // t, fine fluid, births, removals, drift
   void save(CheckpointWriter& w) const;
@@ -64,9 +83,15 @@ class Simulation {
 
   /// Time step: dt = min(max_dt, courant l0 / max|u|, time to the next output).
   double nextDt() const;
-  /// One step of every level. Returns false (state unchanged) when the step diverged: a NaN, or
-  /// a fluid speed above numerics.max_speed.
+  /// One step of every level. Returns false (state unchanged) when the step diverged: a NaN, a
+  /// fluid speed above numerics.max_speed, or a fluid particle beyond the wall layers below the
+  /// rim (it went through a wall: it would fall for ever and reach max_speed about 2 s later,
+  /// the probes reading a draining tank). Fluid particles above an open top and beyond the
+  /// walls have left over the rim: they are removed and counted.
   bool step(double dt);
+  /// Why the last failed step diverged: "nan" (a NaN or infinite speed), "speed" or
+  /// "out_of_tank" (empty: it did not).
+  const std::string& divergence() const { return divergence_; }
 
   /// Runs to end_time writing probes.csv, particles.pvd + vtk/, run.json and checkpoint.bin
   /// into out. Returns 0 done, 3 diverged, kInterrupted when the stop request came.
@@ -95,9 +120,11 @@ class Simulation {
   /// Fine water volume against the coarse water volume in the region: (V_f - V_c) / V_c.
   double volumeDrift() const;
   const RunStats& stats() const { return stats_; }
-  /// Fluid particles now out of the fluid domain (in a wall or obstacle), and above the roof.
+  /// Fluid particles now out of the fluid domain (in a wall or obstacle, or beyond the walls),
+  /// and above the roof; strays() splits them by place.
   std::size_t penetrations() const;
   std::size_t aboveRoof() const;
+  Strays strays() const;
 
  private:
   nlohmann::ordered_json summary(const std::string& status, double wall_s, double cpu_s,
@@ -112,6 +139,9 @@ class Simulation {
   double time_ = 0;
   double next_output_ = 0;
   RunStats stats_;
+  std::string divergence_;
+  void recordExtremes(double umax, const Strays& now);
+  void removeOverRim();
   double initial_volume_ = 0;
   std::size_t initial_fluid_ = 0;
   std::function<bool()> stop_;

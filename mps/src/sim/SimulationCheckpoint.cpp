@@ -8,7 +8,7 @@
 namespace overmps {
 
 // A field added to RunStats must be saved and loaded below (and checkpoint::kVersion raised).
-static_assert(sizeof(RunStats) == 144, "RunStats changed: update RunStats::save/load");
+static_assert(sizeof(RunStats) == 232, "RunStats changed: update RunStats::save/load");
 
 void RunStats::save(CheckpointWriter& w) const {
   w.tag("STAT");
@@ -22,6 +22,15 @@ void RunStats::save(CheckpointWriter& w) const {
   w.put(max_speed);
   w.put(collisions);
   w.put(max_penetrations);
+  w.put(max_penetration_depth);
+  w.put(max_above_roof);
+  w.put(over_rim);
+  w.put(escaped);
+  w.put(escaped_at);
+  w.put(max_speed_time);
+  w.put(max_pressure);
+  w.put(max_pressure_time);
+  w.put(fine_fluid_initial);
   w.put(particle_steps);
   w.put(fine_substeps);
   w.put(births);
@@ -43,6 +52,15 @@ void RunStats::load(CheckpointReader& r) {
   r.get(max_speed);
   r.get(collisions);
   r.get(max_penetrations);
+  r.get(max_penetration_depth);
+  r.get(max_above_roof);
+  r.get(over_rim);
+  r.get(escaped);
+  r.get(escaped_at);
+  r.get(max_speed_time);
+  r.get(max_pressure);
+  r.get(max_pressure_time);
+  r.get(fine_fluid_initial);
   r.get(particle_steps);
   r.get(fine_substeps);
   r.get(births);

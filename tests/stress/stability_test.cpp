@@ -1,0 +1,253 @@
+// The stability suite (issue 7): still water for 10 s, the time step swept on the dam break,
+// harder impacts, overlapping runs. Every run must keep the contract of expectCleanRun (it
+// completes, or stops with exit 3 and a reason; never garbage in probes.csv; no particle lost
+// uncounted); a run that completes must stay within bounds, each set from a measurement stated
+// beside it (2026-12-12, this 2-core machine, one thread; README "Stability limits").
+// What the solver does not manage yet is a DISABLED_ test that demands it.
+#include "stability_runs.hpp"
+
+using namespace stress;
+
+namespace {
+constexpr double kRhoG = 1000.0 * 9.8;
+const Sane kSane{1.0e6, 2.0};  // 1 MPa is 100 m of water; the tanks are 1 m tall
+
+// ---------------------------------------------------------------------------------------------
+// Still water, 0.4 m deep, 10 s.
+
+/// Bounds of still water once a run has completed: its largest (spurious) speed, the noise of
+/// the floor probe (z = 0.05 m) against rho g h, the drift of the level gauge, particles in
+/// the walls (how many at once, how deep past the face).
+struct StillBounds {
+  double speed, floor_sd, floor_mean_rel, level_dev, level_end, penetrations, depth;
+};
+
+void expectStillWater(const Run& r, bool mustComplete, const StillBounds& b) {
+  expectCleanRun(r, 10.0, kSane);
+  if (mustComplete) {
+    ASSERT_EQ(r.rc, 0) << "stopped at t = " << r.info["end_time"] << ": " << r.info["diverged"];
+  }
+  if (r.rc != 0) return;
+  const double rgh = kRhoG * (0.4 - 0.05);
+  EXPECT_LT(r.info["max_speed"].get<double>(), b.speed);
+  EXPECT_LT(stddev(r, "floor", 1.0, 10.0), b.floor_sd);
+  EXPECT_NEAR(mean(r, "floor", 1.0, 10.0), rgh, b.floor_mean_rel * rgh);
+  EXPECT_LT(maxDeviation(r, "level", 0.4), b.level_dev);
+  EXPECT_NEAR(mean(r, "level", 9.5, 10.0), 0.4, b.level_end);
+  EXPECT_LE(r.info["penetrations"]["max"].get<double>(), b.penetrations);
+  EXPECT_LT(r.info["penetrations"]["max_depth"].get<double>(), b.depth);
+  EXPECT_EQ(r.info["lost"]["above_roof"]["max"].get<int>(), 0);
+}
+
+// At 0.05 m with the step capped at 1 ms (the solver's default) over 10 s, measured: largest
+// speed 0.54 m/s (at 4.3 s), floor probe 3 323 Pa on average (-3.1 % of rho g h = 3 430) with a
+// standard deviation of 24 Pa over 1-10 s, level gauge within 0.066 m of 0.4 m (0.390 m over
+// the last 0.5 s), at most 8 particles in walls at once, the deepest 0.014 m (0.28 l0) past the
+// face. The bounds leave about 1.5-2 times the measured value.
+const StillBounds kCoarse{0.8, 50.0, 0.05, 0.1, 0.03, 20, 0.025};
+}  // namespace
+
+// hydrostatic.yaml with time.max_dt = 1 ms: 10 000 steps, 65 s of CPU.
+TEST(StillWater, CoarseStaysAtRestForTenSeconds) {
+  const auto r = runScene("still-coarse", kCases + "/hydrostatic.yaml",
+                          "--end-time 10 --set output.vtk_interval=0 --set time.max_dt=1e-3");
+  expectStillWater(r, true, kCoarse);
+}
+
+// hydrostatic.yaml as shipped (time.max_dt = 2 ms). Measured: the largest speed grows from
+// 0.1 m/s (1 s) to 0.24 m/s (2.6 s), then the column collapses (surface flags spread inward,
+// the pressure goes) and falls through the floor: the run stops at t = 3.13 s, a particle
+// beyond the floor's layers, 277 in walls. 9 s of CPU.
+TEST(StillWater, CoarseAtTwoMillisecondsHoldsOrStopsCleanly) {
+  const auto r = runScene("still-coarse-2ms", kCases + "/hydrostatic.yaml", "--end-time 10 --set output.vtk_interval=0");
+  expectStillWater(r, false, kCoarse);
+}
+
+// 0.025 m (16 layers) in a tank of half the length and width (still-water-fine.yaml), step
+// 1 ms. Measured: the largest speed grows from 0.07 m/s (0.5 s) to 0.19 m/s (1.5 s), then the
+// column collapses as at 2 ms above: the run stops at t = 2.03 s (194 in walls). The same with
+// a 0.5 ms step at 2.2 s, and in hydrostatic.yaml's full tank at 0.025 m the growth is the same
+// (0.66 m/s at 3 s): a resolution limit, not the step's. 24 s of CPU.
+TEST(StillWater, FineHoldsOrStopsCleanly) {
+  const auto r = runScene("still-fine", kScenes + "/still-water-fine.yaml", "");
+  expectStillWater(r, false, kCoarse);
+}
+
+// What issue 7 asks: the fine column at rest for 10 s (bounds: the coarse ones, not measured
+// here, the run stops at 2.03 s).
+TEST(StillWater, DISABLED_FineStaysAtRestForTenSeconds) {
+  const auto r = runScene("still-fine-strict", kScenes + "/still-water-fine.yaml", "");
+  expectStillWater(r, true, kCoarse);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The time step on the dam break (dambreak-05.yaml: kleefsman-uni-coarse at 0.05 m) to the P1
+// impact, 0.5 s. dt = min(max_dt, C l0 / max|u|): at rest the cap sets it, in the flow (up to
+// 3.9 m/s) the Courant number C once C l0 / u < max_dt.
+
+namespace {
+struct StepCase {
+  const char* name;
+  double courant, max_dt;
+  bool completes;  // measured: it ran to 0.5 s (then it must, within the bounds below)
+  const char* measured;
+};
+
+// Measured (one thread): the five Courant numbers with the cap lifted to 10 ms (the Courant
+// rule sets dt from about 0.05 s on) all stop, each with a fluid particle through the floor
+// under the front (x = 1.5-1.7 m); the caps up to 2 ms complete, 5 ms stops.
+const StepCase kStepCases[] = {
+    {"courant_0_1", 0.1, 1e-2, false, "stops at 0.392 s (out_of_tank), 9 s CPU"},
+    {"courant_0_2", 0.2, 1e-2, false, "stops at 0.350 s, 4 s CPU"},
+    {"courant_0_3", 0.3, 1e-2, false, "stops at 0.325 s, 2 s CPU"},
+    {"courant_0_4", 0.4, 1e-2, false, "stops at 0.301 s, 2 s CPU"},
+    {"courant_0_5", 0.5, 1e-2, false, "stops at 0.312 s, 2 s CPU"},
+    {"max_dt_0_5ms", 0.2, 5e-4, true, "max speed 3.91 m/s, P1 34.2 kPa, 10 in walls, 45 s CPU"},
+    {"max_dt_1ms", 0.2, 1e-3, true, "max speed 3.90 m/s, P1 40.2 kPa, 14 in walls 0.021 m deep, 22 s CPU"},
+    {"max_dt_2ms", 0.2, 2e-3, true, "max speed 3.70 m/s, P1 7.4 kPa, 18 in walls 0.030 m deep, 11 s CPU"},
+    {"max_dt_5ms", 0.2, 5e-3, false, "stops at 0.327 s, 4 s CPU"},
+};
+
+void PrintTo(const StepCase& c, std::ostream* os) {
+  *os << c.name << " (courant " << c.courant << ", max_dt " << c.max_dt << ")";
+}
+
+class DamBreakStep : public ::testing::TestWithParam<StepCase> {};
+}  // namespace
+
+// Completed runs: speed below 8 m/s (measured at most 3.91: the front of a 0.55 m column,
+// 2 sqrt(g H) = 4.6 m/s); every fluid particle's pressure below 200 kPa (measured at most
+// 51.9 kPa, the one-step spike at P1) and P1 below 150 kPa (measured at most 40.2); at most 40
+// particles in walls (measured 18), none deeper than l0 past the face (measured 0.6 l0).
+TEST_P(DamBreakStep, BoundedOrStopsCleanly) {
+  const auto& c = GetParam();
+  const auto r = runScene(std::string("step-") + c.name, kScenes + "/dambreak-05.yaml",
+                          "--set time.courant=" + std::to_string(c.courant) +
+                              " --set time.max_dt=" + std::to_string(c.max_dt));
+  SCOPED_TRACE(c.measured);
+  expectCleanRun(r, 0.5, kSane);
+  if (c.completes) {
+    ASSERT_EQ(r.rc, 0) << "measured: " << c.measured;
+  }
+  if (r.rc != 0) return;
+  EXPECT_LT(r.info["max_speed"].get<double>(), 8.0);
+  EXPECT_LT(r.info["max_pressure"].get<double>(), 2.0e5);
+  EXPECT_LT(maxOf(r, "P1"), 1.5e5);
+  EXPECT_LE(r.info["penetrations"]["max"].get<int>(), 40);
+  EXPECT_LT(r.info["penetrations"]["max_depth"].get<double>(), 0.05);
+  EXPECT_EQ(r.info["lost"]["over_rim"].get<int>(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sweep, DamBreakStep, ::testing::ValuesIn(kStepCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// ---------------------------------------------------------------------------------------------
+// Harder impacts than the paper's, at 0.05 m.
+
+namespace {
+/// Bounds of a violent run once it has completed: the fastest fluid particle and the highest
+/// pressure of any fluid particle (about 2 and 4 times the largest measured, before the stop
+/// or in the run with wider collisions), particles in walls (how many at once, how deep: the
+/// dam break's bounds), and every particle that left over the rim counted.
+void expectImpactBounded(const Run& r, double end_time, bool mustComplete, double speed, double pressure) {
+  expectCleanRun(r, end_time, kSane);
+  if (mustComplete) {
+    ASSERT_EQ(r.rc, 0) << "stopped at t = " << r.info["end_time"] << ": " << r.info["diverged"];
+  }
+  if (r.rc != 0) return;
+  EXPECT_LT(r.info["max_speed"].get<double>(), speed);
+  EXPECT_LT(r.info["max_pressure"].get<double>(), pressure);
+  EXPECT_LE(r.info["penetrations"]["max"].get<int>(), 40);
+  EXPECT_LT(r.info["penetrations"]["max_depth"].get<double>(), 0.05);  // l0
+  const auto& lost = r.info["lost"];
+  EXPECT_EQ(lost["fluid"]["final"].get<long>() + lost["over_rim"].get<long>(), lost["fluid"]["initial"].get<long>());
+}
+}  // namespace
+
+// tall-column.yaml: the MARIN tank and box with a column 0.8 m tall (0.55 in the paper), to 1 s.
+// Measured: P1 58.8 kPa, largest particle pressure 82 kPa (0.43 s), speed 5.62 m/s; at
+// t = 0.866 s the run-up on the far wall pushes a particle through it (x = -0.151 m, z = 0.64):
+// the run stops (82 in walls at most, 8 above the roof). 62 s of CPU.
+TEST(Impact, TallColumnBoundedOrStopsCleanly) {
+  const auto r = runScene("tall", kScenes + "/tall-column.yaml", "");
+  expectImpactBounded(r, 1.0, false, 12.0, 3.5e5);
+}
+
+TEST(Impact, DISABLED_TallColumnKeepsEveryParticleInTheTank) {
+  const auto r = runScene("tall-strict", kScenes + "/tall-column.yaml", "");
+  expectImpactBounded(r, 1.0, true, 12.0, 3.5e5);
+}
+
+// overturn.yaml: no box, a 0.8 m column in a slab 0.2 m wide, to 2 s: the front hits the far
+// wall at about 0.55 s, runs up it and falls back. Measured: at t = 0.683 s a particle of the
+// front is through the floor (x = 0.40 m): the run stops (22 in walls). 17 s of CPU. With
+// numerics.collision_distance = 0.75 (pairs collide where a fluid particle passes between
+// four wall particles, 0.71 l0 from each) the same run completes: speed 4.5 m/s, particle
+// pressure 58.9 kPa, at most 4 in walls 0.0125 m deep (37 s of CPU, 6 times the collisions).
+TEST(Impact, OverturnBoundedOrStopsCleanly) {
+  const auto r = runScene("overturn", kScenes + "/overturn.yaml", "");
+  expectImpactBounded(r, 2.0, false, 10.0, 3.0e5);
+}
+
+TEST(Impact, DISABLED_OverturnKeepsEveryParticleInTheTank) {
+  const auto r = runScene("overturn-strict", kScenes + "/overturn.yaml", "");
+  expectImpactBounded(r, 2.0, true, 10.0, 3.0e5);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Overlapping runs: fine particles born and removed stay within bounds, the fine pressure at
+// the truncated boundary stays bounded.
+
+namespace {
+/// The fine level's books balance (final = initial + births - removals), its fluid count never
+/// exceeds a full region, and the probes in the region stay below `pressure`.
+void expectFineLevelBounded(const Run& r, double region_volume, double lf, double pressure,
+                            const std::vector<std::string>& fine_probes) {
+  const auto& o = r.info["overlap"];
+  const auto& f = o["fine_particles"];
+  EXPECT_EQ(f["fluid_final"].get<long>(),
+            f["fluid_initial"].get<long>() + o["births"].get<long>() - o["removals"].get<long>());
+  EXPECT_LE(f["fluid_max"].get<double>(), region_volume / std::pow(lf, 3));
+  for (const auto& name : fine_probes) EXPECT_LT(maxDeviation(r, name, 0.0), pressure) << name;
+}
+}  // namespace
+
+// overlap-still.yaml: hydrostatic-overlap.yaml (0.05 m, a fine region of 0.025 m under the
+// surface, step 2 ms) with probes in the imaginary cells of two truncated faces, 2 s.
+// Measured: fine fluid count 1 677-1 756 against 1 728 for the full region (-3.0/+1.6 %), 4 682
+// births and 4 684 removals, largest (fine) speed 3.09 m/s, at most 4 fine particles in walls.
+// The fine pressure is noise around hydrostatic (a known fault, README "Overlapping MPS"):
+// over 0.2-2 s floor 3 101 +- 2 407 Pa (rho g h 3 430), band_side 2 565 +- 2 341 (2 940),
+// band_top 1 125 +- 1 189 (1 372); largest 8.1, 8.7 and 4.5 kPa. The 20 kPa bound does not
+// judge that noise: it catches an explosion. 32 s of CPU.
+TEST(Overlap, StillWaterFineLevelStaysBounded) {
+  const auto r = runScene("overlap-still", kScenes + "/overlap-still.yaml", "");
+  expectCleanRun(r, 2.0, kSane);
+  ASSERT_EQ(r.rc, 0);
+  const double full = 0.3 * 0.3 * 0.3 / std::pow(0.025, 3);
+  for (const auto& h : r.info["overlap"]["history"])
+    EXPECT_NEAR(h[1].get<double>(), full, 0.06 * full) << "t = " << h[0];
+  expectFineLevelBounded(r, 0.3 * 0.3 * 0.3, 0.025, 2.0e4, {"floor", "band_side", "band_top"});
+  EXPECT_LT(r.info["max_speed"].get<double>(), 6.0);
+  EXPECT_LE(r.info["penetrations"]["max"].get<int>(), 10);
+  EXPECT_LT(r.info["penetrations"]["max_depth"].get<double>(), 0.0125);  // 0.5 l_f; measured 0.0003
+}
+
+// overlap-overturn.yaml to 0.65 s: the overturn slab with a fine region (0.025 m) at the far
+// wall; the front enters the region through its truncated face from 0.42 s on. (At 0.683 s a
+// coarse particle goes through the floor, as in the uniform run above: the coarse level is
+// the same.) Measured: 1 084 births, 18 removals, at most 1 066 fine fluid particles (a full
+// region holds 8 960); the fine volume lags the coarse water in the region by up to 45 % while
+// the front comes in (12 % to 1.5 s with numerics.collision_distance = 0.75); largest speed
+// 4.66 m/s; fine probes at most 1.8 kPa (band, x = 0.96 m) and 0.6 kPa (far wall). 15 s of CPU.
+TEST(Overlap, DamBreakThroughTheRegionStaysBounded) {
+  const auto r = runScene("overlap-overturn", kScenes + "/overlap-overturn.yaml", "--end-time 0.65");
+  expectCleanRun(r, 0.65, kSane);
+  ASSERT_EQ(r.rc, 0);
+  const auto& o = r.info["overlap"];
+  EXPECT_GT(o["births"].get<long>(), 500);
+  EXPECT_GT(o["removals"].get<long>(), 0);
+  EXPECT_LT(o["volume_drift"]["max_abs"].get<double>(), 0.7);
+  expectFineLevelBounded(r, 1.0 * 0.2 * 0.7, 0.025, 1.0e5, {"band", "wall_low"});
+  EXPECT_LT(r.info["max_speed"].get<double>(), 10.0);
+}
