@@ -123,13 +123,15 @@ int main(int argc, char** argv) {
     };
     const int rc = sim.run(outDir, end, progress);
     if (tty) std::fprintf(stderr, "\n");
-    if (rc == 3)
-      spdlog::error("the run diverged at t = {:.5f} s ({}); the last good state is in {}", sim.time(),
-                    sim.divergence() == "out_of_tank" ? "a fluid particle beyond the wall layers"
-                    : sim.divergence() == "nan"       ? "a NaN or infinite speed"
-                                                      : fmt::format("a speed above numerics.max_speed = {} m/s",
-                                                                    scene.numerics.max_speed),
-                    outDir);
+    if (rc == 3) {
+      const std::string& why = sim.divergence();
+      const std::string reason =
+          why == "nan"     ? std::string("a NaN or infinite speed")
+          : why == "speed" ? fmt::format("a speed above numerics.max_speed = {} m/s", scene.numerics.max_speed)
+                           : fmt::format("more than numerics.max_lost_fraction = {} of the water through walls",
+                                         scene.numerics.max_lost_fraction);
+      spdlog::error("the run diverged at t = {:.5f} s ({}); the last good state is in {}", sim.time(), reason, outDir);
+    }
     else
       spdlog::info("done: t = {:.4f} s in {} steps; results in {}", sim.time(), sim.stats().steps, outDir);
     return rc;

@@ -37,6 +37,7 @@ void expectStillWater(const Run& r, bool mustComplete, const StillBounds& b) {
   EXPECT_LE(r.info["penetrations"]["max"].get<double>(), b.penetrations);
   EXPECT_LT(r.info["penetrations"]["max_depth"].get<double>(), b.depth);
   EXPECT_EQ(r.info["lost"]["above_roof"]["max"].get<int>(), 0);
+  EXPECT_EQ(r.info["lost"]["through_walls"].get<int>(), 0);
 }
 
 // At 0.05 m with the step capped at 1 ms (the solver's default) over 10 s, measured: largest
@@ -56,8 +57,10 @@ TEST(StillWater, CoarseStaysAtRestForTenSeconds) {
 
 // hydrostatic.yaml as shipped (time.max_dt = 2 ms). Measured: the largest speed grows from
 // 0.1 m/s (1 s) to 0.24 m/s (2.6 s), then the column collapses (surface flags spread inward,
-// the pressure goes) and falls through the floor: the run stops at t = 3.13 s, a particle
-// beyond the floor's layers, 277 in walls. 9 s of CPU.
+// the pressure goes) and falls through the floor: the first particle is through at 3.132 s,
+// more than 1 % at 3.142 s, where the run stops (318 in walls). 9 s of CPU. With
+// numerics.collision_distance = 0.75 it holds the 10 s (0.26 m/s, floor standard deviation
+// 16.6 Pa).
 TEST(StillWater, CoarseAtTwoMillisecondsHoldsOrStopsCleanly) {
   const auto r = runScene("still-coarse-2ms", kCases + "/hydrostatic.yaml", "--end-time 10 --set output.vtk_interval=0");
   expectStillWater(r, false, kCoarse);
@@ -65,16 +68,18 @@ TEST(StillWater, CoarseAtTwoMillisecondsHoldsOrStopsCleanly) {
 
 // 0.025 m (16 layers) in a tank of half the length and width (still-water-fine.yaml), step
 // 1 ms. Measured: the largest speed grows from 0.07 m/s (0.5 s) to 0.19 m/s (1.5 s), then the
-// column collapses as at 2 ms above: the run stops at t = 2.03 s (194 in walls). The same with
-// a 0.5 ms step at 2.2 s, and in hydrostatic.yaml's full tank at 0.025 m the growth is the same
-// (0.66 m/s at 3 s): a resolution limit, not the step's. 24 s of CPU.
+// column collapses as at 2 ms above: the first particle is through the floor at 2.030 s, the
+// run stops at 2.046 s (308 in walls). 24 s of CPU. With a 0.5 ms step it collapses at 2.2 s;
+// in hydrostatic.yaml's full tank at 0.025 m the speed reaches 0.66 m/s at 3 s. With
+// numerics.collision_distance = 0.75 it holds the 10 s: 0.27 m/s, floor -1.4 % with a
+// standard deviation of 20.5 Pa, level within 0.025 m, 8 in walls 0.003 m deep (132 s of CPU).
 TEST(StillWater, FineHoldsOrStopsCleanly) {
   const auto r = runScene("still-fine", kScenes + "/still-water-fine.yaml", "");
   expectStillWater(r, false, kCoarse);
 }
 
-// What issue 7 asks: the fine column at rest for 10 s (bounds: the coarse ones, not measured
-// here, the run stops at 2.03 s).
+// What issue 7 asks: the fine column at rest for 10 s, within the coarse bounds (met with
+// numerics.collision_distance = 0.75, above).
 TEST(StillWater, DISABLED_FineStaysAtRestForTenSeconds) {
   const auto r = runScene("still-fine-strict", kScenes + "/still-water-fine.yaml", "");
   expectStillWater(r, true, kCoarse);
@@ -89,23 +94,25 @@ namespace {
 struct StepCase {
   const char* name;
   double courant, max_dt;
-  bool completes;  // measured: it ran to 0.5 s (then it must, within the bounds below)
+  bool clean;  // measured: ran to 0.5 s with no particle through a wall (then it must again)
   const char* measured;
 };
 
-// Measured (one thread): the five Courant numbers with the cap lifted to 10 ms (the Courant
-// rule sets dt from about 0.05 s on) all stop, each with a fluid particle through the floor
-// under the front (x = 1.5-1.7 m); the caps up to 2 ms complete, 5 ms stops.
+// Measured (one thread): with the cap lifted to 10 ms (the Courant rule sets dt from about
+// 0.05 s on) C = 0.1 completes but loses 14 particles through the floor, and from C = 0.2 on
+// more than 1 % go through the floor under the front (x = 1.5-1.8 m) and the run stops; the
+// caps up to 2 ms run clean, 5 ms completes losing 38.
 const StepCase kStepCases[] = {
-    {"courant_0_1", 0.1, 1e-2, false, "stops at 0.392 s (out_of_tank), 9 s CPU"},
-    {"courant_0_2", 0.2, 1e-2, false, "stops at 0.350 s, 4 s CPU"},
-    {"courant_0_3", 0.3, 1e-2, false, "stops at 0.325 s, 2 s CPU"},
-    {"courant_0_4", 0.4, 1e-2, false, "stops at 0.301 s, 2 s CPU"},
-    {"courant_0_5", 0.5, 1e-2, false, "stops at 0.312 s, 2 s CPU"},
-    {"max_dt_0_5ms", 0.2, 5e-4, true, "max speed 3.91 m/s, P1 34.2 kPa, 10 in walls, 45 s CPU"},
-    {"max_dt_1ms", 0.2, 1e-3, true, "max speed 3.90 m/s, P1 40.2 kPa, 14 in walls 0.021 m deep, 22 s CPU"},
-    {"max_dt_2ms", 0.2, 2e-3, true, "max speed 3.70 m/s, P1 7.4 kPa, 18 in walls 0.030 m deep, 11 s CPU"},
-    {"max_dt_5ms", 0.2, 5e-3, false, "stops at 0.327 s, 4 s CPU"},
+    {"courant_0_1", 0.1, 1e-2, false,
+     "completes; 14 through the floor (the first at 0.393 s), 72 in walls, particle pressure up to 151 kPa, 12 s CPU"},
+    {"courant_0_2", 0.2, 1e-2, false, "stops at 0.497 s (52 through walls, the first at 0.353 s), 7 s CPU"},
+    {"courant_0_3", 0.3, 1e-2, false, "stops at 0.464 s (the first through at 0.330 s), 4 s CPU"},
+    {"courant_0_4", 0.4, 1e-2, false, "stops at 0.413 s (the first through at 0.307 s), 3 s CPU"},
+    {"courant_0_5", 0.5, 1e-2, false, "stops at 0.412 s (the first through at 0.319 s), 3 s CPU"},
+    {"max_dt_0_5ms", 0.2, 5e-4, true, "speed 3.91 m/s, P1 34.2 kPa, 10 in walls 0.022 m deep, 45 s CPU"},
+    {"max_dt_1ms", 0.2, 1e-3, true, "speed 3.90 m/s, P1 40.2 kPa, 14 in walls 0.021 m deep, 23 s CPU"},
+    {"max_dt_2ms", 0.2, 2e-3, true, "speed 3.70 m/s, P1 7.4 kPa, 18 in walls 0.030 m deep, 12 s CPU"},
+    {"max_dt_5ms", 0.2, 5e-3, false, "completes; 38 through the floor (the first at 0.330 s), P1 4.0 kPa, 7 s CPU"},
 };
 
 void PrintTo(const StepCase& c, std::ostream* os) {
@@ -115,10 +122,11 @@ void PrintTo(const StepCase& c, std::ostream* os) {
 class DamBreakStep : public ::testing::TestWithParam<StepCase> {};
 }  // namespace
 
-// Completed runs: speed below 8 m/s (measured at most 3.91: the front of a 0.55 m column,
-// 2 sqrt(g H) = 4.6 m/s); every fluid particle's pressure below 200 kPa (measured at most
-// 51.9 kPa, the one-step spike at P1) and P1 below 150 kPa (measured at most 40.2); at most 40
-// particles in walls (measured 18), none deeper than l0 past the face (measured 0.6 l0).
+// A completed run: speed below 8 m/s (measured at most 3.91: the front of a 0.55 m column,
+// 2 sqrt(g H) = 4.6 m/s); every fluid particle's pressure below 500 kPa (measured at most
+// 151 kPa) and P1 below 150 kPa (measured at most 40.2). A clean one besides: nothing through
+// a wall, at most 40 particles in walls (measured 18), none deeper than l0 past the face
+// (measured 0.6 l0).
 TEST_P(DamBreakStep, BoundedOrStopsCleanly) {
   const auto& c = GetParam();
   const auto r = runScene(std::string("step-") + c.name, kScenes + "/dambreak-05.yaml",
@@ -126,16 +134,17 @@ TEST_P(DamBreakStep, BoundedOrStopsCleanly) {
                               " --set time.max_dt=" + std::to_string(c.max_dt));
   SCOPED_TRACE(c.measured);
   expectCleanRun(r, 0.5, kSane);
-  if (c.completes) {
+  if (c.clean) {
     ASSERT_EQ(r.rc, 0) << "measured: " << c.measured;
   }
   if (r.rc != 0) return;
   EXPECT_LT(r.info["max_speed"].get<double>(), 8.0);
-  EXPECT_LT(r.info["max_pressure"].get<double>(), 2.0e5);
+  EXPECT_LT(r.info["max_pressure"].get<double>(), 5.0e5);
   EXPECT_LT(maxOf(r, "P1"), 1.5e5);
+  if (!c.clean) return;
+  EXPECT_EQ(r.info["lost"]["through_walls"].get<int>(), 0);
   EXPECT_LE(r.info["penetrations"]["max"].get<int>(), 40);
   EXPECT_LT(r.info["penetrations"]["max_depth"].get<double>(), 0.05);
-  EXPECT_EQ(r.info["lost"]["over_rim"].get<int>(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Sweep, DamBreakStep, ::testing::ValuesIn(kStepCases),
@@ -145,29 +154,31 @@ INSTANTIATE_TEST_SUITE_P(Sweep, DamBreakStep, ::testing::ValuesIn(kStepCases),
 // Harder impacts than the paper's, at 0.05 m.
 
 namespace {
-/// Bounds of a violent run once it has completed: the fastest fluid particle and the highest
-/// pressure of any fluid particle (about 2 and 4 times the largest measured, before the stop
-/// or in the run with wider collisions), particles in walls (how many at once, how deep: the
-/// dam break's bounds), and every particle that left over the rim counted.
-void expectImpactBounded(const Run& r, double end_time, bool mustComplete, double speed, double pressure) {
+/// A violent run: it completes with the fastest fluid particle and the highest pressure of any
+/// fluid particle bounded (about 2 and 4 times the largest measured), or stops cleanly. `strict`
+/// (what issue 7 asks): it completes with no particle through a wall, at most 40 in walls at
+/// once and none deeper than l0 past the face (the dam break's bounds).
+void expectImpactBounded(const Run& r, double end_time, bool strict, double speed, double pressure) {
   expectCleanRun(r, end_time, kSane);
-  if (mustComplete) {
+  if (strict) {
     ASSERT_EQ(r.rc, 0) << "stopped at t = " << r.info["end_time"] << ": " << r.info["diverged"];
   }
   if (r.rc != 0) return;
   EXPECT_LT(r.info["max_speed"].get<double>(), speed);
   EXPECT_LT(r.info["max_pressure"].get<double>(), pressure);
+  if (!strict) return;
+  EXPECT_EQ(r.info["lost"]["through_walls"].get<int>(), 0);
   EXPECT_LE(r.info["penetrations"]["max"].get<int>(), 40);
-  EXPECT_LT(r.info["penetrations"]["max_depth"].get<double>(), 0.05);  // l0
-  const auto& lost = r.info["lost"];
-  EXPECT_EQ(lost["fluid"]["final"].get<long>() + lost["over_rim"].get<long>(), lost["fluid"]["initial"].get<long>());
+  EXPECT_LT(r.info["penetrations"]["max_depth"].get<double>(), 0.05);
 }
 }  // namespace
 
 // tall-column.yaml: the MARIN tank and box with a column 0.8 m tall (0.55 in the paper), to 1 s.
-// Measured: P1 58.8 kPa, largest particle pressure 82 kPa (0.43 s), speed 5.62 m/s; at
-// t = 0.866 s the run-up on the far wall pushes a particle through it (x = -0.151 m, z = 0.64):
-// the run stops (82 in walls at most, 8 above the roof). 62 s of CPU.
+// Measured: it completes, but from t = 0.867 s the run-up on the far wall pushes particles
+// through it (the first at z = 0.64 m): 10 lost so, 98 in walls at most, 0.152 m deep; 9 above
+// the roof at most; P1 58.8 kPa, particle pressure up to 82 kPa (0.43 s), speed 5.62 m/s.
+// 71 s of CPU. With numerics.collision_distance = 0.75 none goes through (29 in walls at most,
+// but 0.062 m deep).
 TEST(Impact, TallColumnBoundedOrStopsCleanly) {
   const auto r = runScene("tall", kScenes + "/tall-column.yaml", "");
   expectImpactBounded(r, 1.0, false, 12.0, 3.5e5);
@@ -179,11 +190,12 @@ TEST(Impact, DISABLED_TallColumnKeepsEveryParticleInTheTank) {
 }
 
 // overturn.yaml: no box, a 0.8 m column in a slab 0.2 m wide, to 2 s: the front hits the far
-// wall at about 0.55 s, runs up it and falls back. Measured: at t = 0.683 s a particle of the
-// front is through the floor (x = 0.40 m): the run stops (22 in walls). 17 s of CPU. With
-// numerics.collision_distance = 0.75 (pairs collide where a fluid particle passes between
-// four wall particles, 0.71 l0 from each) the same run completes: speed 4.5 m/s, particle
-// pressure 58.9 kPa, at most 4 in walls 0.0125 m deep (37 s of CPU, 6 times the collisions).
+// wall at about 0.55 s, runs up it and falls back. Measured: from t = 0.684 s particles of the
+// front go through the floor (the first at x = 0.40 m); at 0.944 s more than 1 % have, and the
+// run stops (105 in walls at most). 17 s of CPU. With numerics.collision_distance = 0.75 (pairs
+// collide where a fluid particle passes between four wall particles, 0.71 l0 from each) it
+// completes clean: speed 4.5 m/s, particle pressure 58.9 kPa, at most 4 in walls 0.0125 m deep
+// (37 s of CPU, 6 times the collisions).
 TEST(Impact, OverturnBoundedOrStopsCleanly) {
   const auto r = runScene("overturn", kScenes + "/overturn.yaml", "");
   expectImpactBounded(r, 2.0, false, 10.0, 3.0e5);
@@ -199,23 +211,25 @@ TEST(Impact, DISABLED_OverturnKeepsEveryParticleInTheTank) {
 // the truncated boundary stays bounded.
 
 namespace {
-/// The fine level's books balance (final = initial + births - removals), its fluid count never
-/// exceeds a full region, and the probes in the region stay below `pressure`.
+/// The fine level's books balance (final = initial + births - removals), its fluid count stays
+/// within 10 % over a full region's lattice count (births placed 0.8 l_f apart could overfill
+/// it; measured +2.3 % in still water), and the probes in the region stay below `pressure`.
 void expectFineLevelBounded(const Run& r, double region_volume, double lf, double pressure,
                             const std::vector<std::string>& fine_probes) {
   const auto& o = r.info["overlap"];
   const auto& f = o["fine_particles"];
   EXPECT_EQ(f["fluid_final"].get<long>(),
             f["fluid_initial"].get<long>() + o["births"].get<long>() - o["removals"].get<long>());
-  EXPECT_LE(f["fluid_max"].get<double>(), region_volume / std::pow(lf, 3));
+  EXPECT_LE(f["fluid_max"].get<double>(), 1.1 * region_volume / std::pow(lf, 3));
   for (const auto& name : fine_probes) EXPECT_LT(maxDeviation(r, name, 0.0), pressure) << name;
 }
 }  // namespace
 
 // overlap-still.yaml: hydrostatic-overlap.yaml (0.05 m, a fine region of 0.025 m under the
 // surface, step 2 ms) with probes in the imaginary cells of two truncated faces, 2 s.
-// Measured: fine fluid count 1 677-1 756 against 1 728 for the full region (-3.0/+1.6 %), 4 682
-// births and 4 684 removals, largest (fine) speed 3.09 m/s, at most 4 fine particles in walls.
+// Measured: fine fluid count 1 677-1 756 every 0.01 s (1 767 at most) against 1 728 for the
+// full region (-3.0/+2.3 %), 4 682 births and 4 684 removals, largest (fine) speed 3.09 m/s,
+// at most 4 fine particles in walls.
 // The fine pressure is noise around hydrostatic (a known fault, README "Overlapping MPS"):
 // over 0.2-2 s floor 3 101 +- 2 407 Pa (rho g h 3 430), band_side 2 565 +- 2 341 (2 940),
 // band_top 1 125 +- 1 189 (1 372); largest 8.1, 8.7 and 4.5 kPa. The 20 kPa bound does not

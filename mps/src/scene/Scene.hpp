@@ -36,6 +36,10 @@ struct Numerics {
   int wall_layers = 3;               ///< one wall layer and wall_layers-1 dummy layers
   bool clamp_negative_pressure = true;
   double max_speed = 20.0;   ///< m/s; a particle faster than this means the run diverged
+  /// Fluid particles through a wall (beyond its layers) are removed and counted; more than this
+  /// fraction of the initial fluid particles gone so means the run diverged. A collapse loses
+  /// hundreds within 0.1 s; the dam break at 0.04 m loses a few (README "Stability limits").
+  double max_lost_fraction = 0.01;
   double probe_radius = 2.1;  ///< in spacings; Shepard mean of particle pressures for a probe
   int sort_interval = 20;     ///< steps between reorderings of the particles by cell
   /// Pressure gradient: "minimum" (p_i replaced by the neighbourhood's minimum, Koshizuka &

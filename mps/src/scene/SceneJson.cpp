@@ -40,6 +40,7 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
                    {"wall_layers", n.wall_layers},
                    {"clamp_negative_pressure", n.clamp_negative_pressure},
                    {"max_speed", n.max_speed},
+                   {"max_lost_fraction", n.max_lost_fraction},
                    {"probe_radius", n.probe_radius},
                    {"sort_interval", n.sort_interval},
                    {"gradient", n.gradient}};

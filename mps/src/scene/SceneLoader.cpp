@@ -184,7 +184,7 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
               {"re_number_density", "re_laplacian", "gamma", "surface_threshold",
                "surface_density_ratio", "ppe_tolerance", "ppe_max_iterations", "compressibility",
                "collision_distance", "restitution", "wall_layers", "clamp_negative_pressure",
-               "max_speed", "probe_radius", "sort_interval", "gradient"});
+               "max_speed", "max_lost_fraction", "probe_radius", "sort_interval", "gradient"});
   auto get = [&](const char* key, double& v, auto check) {
     if (n[key]) v = (r.*check)(n[key], k + "." + key);
   };
@@ -198,6 +198,7 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   get("collision_distance", num.collision_distance, &Reader::nonNegative);
   get("restitution", num.restitution, &Reader::nonNegative);
   get("max_speed", num.max_speed, &Reader::positive);
+  get("max_lost_fraction", num.max_lost_fraction, &Reader::nonNegative);
   get("probe_radius", num.probe_radius, &Reader::positive);
   if (n["ppe_max_iterations"])
     num.ppe_max_iterations = r.integer(n["ppe_max_iterations"], k + ".ppe_max_iterations", 1, 1000000);
@@ -211,6 +212,7 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
       r.fail(n["gradient"], k + ".gradient", "must be 'minimum', 'conservative' or 'difference'");
   }
   if (num.gamma > 1) r.fail(n["gamma"], k + ".gamma", "must lie in [0, 1]");
+  if (num.max_lost_fraction > 1) r.fail(n["max_lost_fraction"], k + ".max_lost_fraction", "must lie in [0, 1]");
   if (num.re_number_density < 1.0 || num.re_laplacian < 1.0)
     r.fail(n, k, "kernel radii below 1 spacing have no neighbours");
 }

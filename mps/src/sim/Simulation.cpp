@@ -103,11 +103,11 @@ bool Simulation::step(double dt) {
   }
   divergence_ = ok ? "" : std::isfinite(umax) ? "speed" : "nan";
   const Strays strays_now = ok ? strays() : Strays{};
-  if (strays_now.out_of_tank > 0) {
-    ok = false, divergence_ = "out_of_tank";
-    stats_.escaped = strays_now.out_of_tank, stats_.escaped_at = strays_now.escaped_at;
-  }
-  if (ok && strays_now.over_rim > 0) removeOverRim();
+  if (strays_now.through_walls > 0 && stats_.first_through_time < 0)
+    stats_.first_through_time = time_ + dt, stats_.first_through_at = strays_now.through_at;
+  if (double(stats_.through_walls + strays_now.through_walls) >
+      scene_.numerics.max_lost_fraction * double(initial_fluid_))
+    ok = false, divergence_ = "through_walls";
   if (!ok) {
     coarse_->particles() = backup;
     coarse_->rebuildNeighbors();
@@ -127,6 +127,7 @@ bool Simulation::step(double dt) {
   stats_.dt_min = std::min(stats_.dt_min, dt);
   stats_.dt_max = std::max(stats_.dt_max, dt);
   recordExtremes(umax, strays_now);
+  if (strays_now.through_walls + strays_now.over_rim > 0) removeLeavers();
   stats_.collisions += st.collisions;
   stats_.particle_steps += double(coarse_->particles().size());
   if (fine_) {
@@ -185,37 +186,38 @@ Strays Simulation::strays() const {
       if (inFluidDomain(g, p.pos[i])) continue;
       if (shell.contains(p.pos[i]))
         ++s.in_walls;
-      else if (s.out_of_tank++ == 0)
-        s.escaped_at = p.pos[i];
+      else if (s.through_walls++ == 0)
+        s.through_at = p.pos[i];
       s.depth = std::max(s.depth, depthPastFace(g.tank, scene_.obstacles, p.pos[i]));
     }
   }
   return s;
 }
 
-/// Removes the coarse fluid particles above an open top and beyond the walls (they left the
-/// tank over its rim and would fall outside for ever), counting them. (A fine particle there
-/// is outside the region: the coupling removes it.)
-void Simulation::removeOverRim() {
+/// Removes the coarse fluid particles beyond the wall layers, counting them by the way they
+/// left: over the rim of an open tank, or through a wall. Either would fall outside for ever.
+/// (A fine particle there is outside the region: the coupling removes it.)
+void Simulation::removeLeavers() {
   auto& p = coarse_->particles();
   Box shell = scene_.tank;
   shell.min.array() -= scene_.numerics.wall_layers * scene_.spacing;
   shell.max.array() += scene_.numerics.wall_layers * scene_.spacing;
-  shell.max.z() = INFINITY;
+  if (scene_.open_top) shell.max.z() = INFINITY;
   std::vector<std::uint8_t> gone(p.size(), 0);
   std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fluid && p.pos[i].z() > scene_.tank.max.z() && !shell.contains(p.pos[i]))
-      gone[i] = 1, ++n;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid || shell.contains(p.pos[i])) continue;
+    gone[i] = 1, ++n;
+    ++(scene_.open_top && p.pos[i].z() > scene_.tank.max.z() ? stats_.over_rim : stats_.through_walls);
+  }
   if (n == 0) return;
   p.erase(gone);
   coarse_->rebuildNeighbors();
-  stats_.over_rim += n;
 }
 
 std::size_t Simulation::penetrations() const {
   const Strays s = strays();
-  return s.in_walls + s.out_of_tank;
+  return s.in_walls + s.through_walls;
 }
 
 std::size_t Simulation::aboveRoof() const { return strays().above_roof; }
@@ -230,7 +232,7 @@ void Simulation::recordExtremes(double umax, const Strays& s) {
       if (p.kind[i] == Kind::Fluid && p.p[i] > stats_.max_pressure)
         stats_.max_pressure = p.p[i], stats_.max_pressure_time = time_;
   }
-  stats_.max_penetrations = std::max(stats_.max_penetrations, s.in_walls + s.out_of_tank);
+  stats_.max_penetrations = std::max(stats_.max_penetrations, s.in_walls + s.through_walls);
   stats_.max_above_roof = std::max(stats_.max_above_roof, s.above_roof);
   stats_.max_penetration_depth = std::max(stats_.max_penetration_depth, s.depth);
 }
@@ -268,26 +270,25 @@ nlohmann::ordered_json Simulation::summary(const std::string& status, double wal
   j["fluid_volume"] = {{"initial", initial_volume_},
                        {"final", double(inside) * l3},
                        {"final_all", double(fluid) * l3}};
-  if (!divergence_.empty()) {
-    j["diverged"] = {{"reason", divergence_}, {"time", time_}};
-    const Vec3& x = stats_.escaped_at;
-    if (divergence_ == "out_of_tank") j["diverged"]["where"] = {x.x(), x.y(), x.z()};
-  }
+  if (!divergence_.empty()) j["diverged"] = {{"reason", divergence_}, {"time", time_}};
   const Strays s = strays();
-  j["penetrations"] = {{"final", s.in_walls + s.out_of_tank},
+  j["penetrations"] = {{"final", s.in_walls + s.through_walls},
                        {"max", stats_.max_penetrations},
                        {"max_depth", stats_.max_penetration_depth}};
   j["above_roof"] = s.above_roof;
-  // Where the water is: coarse particles that left over the rim are removed and counted
-  // (fluid.final == fluid.initial - over_rim); a particle beyond the wall layers below the rim
-  // stops the run (out_of_tank: how many in the step that was undone); fine particles that
-  // leave the region are removed, the coarse level holding that water.
+  // Where the water is: coarse particles beyond the wall layers are removed and counted
+  // (fluid.final == fluid.initial - over_rim - through_walls); fine particles that leave the
+  // region are removed, the coarse level holding that water.
   j["lost"] = {{"fluid", {{"initial", initial_fluid_}, {"final", fluid}}},
                {"over_rim", stats_.over_rim},
+               {"through_walls", stats_.through_walls},
                {"in_walls", {{"final", s.in_walls}, {"max", stats_.max_penetrations}}},
                {"above_roof", {{"final", s.above_roof}, {"max", stats_.max_above_roof}}},
-               {"out_of_tank", stats_.escaped},
                {"fine_removed", stats_.removals}};
+  if (stats_.first_through_time >= 0) {
+    const Vec3& x = stats_.first_through_at;
+    j["lost"]["first_through_wall"] = {{"time", stats_.first_through_time}, {"where", {x.x(), x.y(), x.z()}}};
+  }
   const auto& t = coarse_->times();
   j["phase_times_s"] = {{"explicit", t.explicit_s},
                         {"neighbors", t.neighbors_s},

@@ -21,16 +21,16 @@ struct Progress {
   std::size_t particles;
 };
 
-/// Fluid particles out of their place, counted by where they are (run.json "lost"). The only
-/// coarse particles ever removed are those over the rim (counted), so these and the count of
+/// Fluid particles out of their place, counted by where they are (run.json "lost"). Those
+/// beyond the walls are removed after the step and counted, so these counts and the number of
 /// fluid particles account for all the water.
 struct Strays {
-  std::size_t in_walls = 0;     ///< outside the fluid domain, within a wall's layers or an obstacle
-  std::size_t out_of_tank = 0;  ///< beyond the wall layers: through a wall, or over the rim
-  std::size_t above_roof = 0;   ///< above an open top, over the tank or its walls
-  std::size_t over_rim = 0;     ///< above an open top, beyond the walls: left the tank
+  std::size_t in_walls = 0;       ///< outside the fluid domain, within a wall's layers or an obstacle
+  std::size_t through_walls = 0;  ///< below the rim and beyond the wall layers
+  std::size_t above_roof = 0;     ///< above an open top, over the tank or its walls
+  std::size_t over_rim = 0;       ///< above an open top, beyond the walls: left the tank
   double depth = 0;  ///< m, the deepest of them past the fluid domain's face (tank or obstacle)
-  Vec3 escaped_at = Vec3::Zero();  ///< where the first particle beyond the wall layers is
+  Vec3 through_at = Vec3::Zero();  ///< where the first particle through a wall is
 };
 
 /// Figures of a run, summed over its steps; written into run.json.
@@ -46,9 +46,10 @@ struct RunStats {
   std::size_t max_penetrations = 0;
   double max_penetration_depth = 0;
   std::size_t max_above_roof = 0;
-  std::size_t over_rim = 0;  // fluid particles removed: they left over the rim of an open tank
-  std::size_t escaped = 0;   // fluid particles beyond the wall layers in the step that diverged
-  Vec3 escaped_at = Vec3::Zero();
+  std::size_t over_rim = 0;       // fluid particles removed: they left over the rim of an open tank
+  std::size_t through_walls = 0;  // fluid particles removed: they went through a wall
+  double first_through_time = -1;  // when and where the first went through (-1: none)
+  Vec3 first_through_at = Vec3::Zero();
   double max_speed_time = 0;
   double max_pressure = 0, max_pressure_time = 0;  // over fluid particles of every level
   double particle_steps = 0;  // sum over steps of all particles of the levels
@@ -69,13 +70,13 @@ class Simulation {
   /// Time step: dt = min(max_dt, courant l0 / max|u|, time to the next output).
   double nextDt() const;
   /// One step of every level. Returns false (state unchanged) when the step diverged: a NaN, a
-  /// fluid speed above numerics.max_speed, or a fluid particle beyond the wall layers below the
-  /// rim (it went through a wall: it would fall for ever and reach max_speed about 2 s later,
-  /// the probes reading a draining tank). Fluid particles above an open top and beyond the
-  /// walls have left over the rim: they are removed and counted.
+  /// fluid speed above numerics.max_speed, or more than numerics.max_lost_fraction of the fluid
+  /// particles gone through walls. Coarse fluid particles beyond the wall layers are removed and
+  /// counted: through a wall (below the rim; kept, such a particle would fall for ever and reach
+  /// max_speed about 2 s later), or over the rim of an open tank.
   bool step(double dt);
   /// Why the last failed step diverged: "nan" (a NaN or infinite speed), "speed" or
-  /// "out_of_tank" (empty: it did not).
+  /// "through_walls" (empty: it did not).
   const std::string& divergence() const { return divergence_; }
 
   /// Runs to end_time writing probes.csv, particles.pvd + vtk/, run.json into out.
@@ -111,7 +112,7 @@ class Simulation {
   RunStats stats_;
   std::string divergence_;
   void recordExtremes(double umax, const Strays& now);
-  void removeOverRim();
+  void removeLeavers();
   double initial_volume_ = 0;
   std::size_t initial_fluid_ = 0;
 };
