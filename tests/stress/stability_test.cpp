@@ -248,9 +248,9 @@ TEST(Overlap, StillWaterFineLevelStaysBounded) {
 }
 
 // overlap-overturn.yaml to 0.65 s: the overturn slab with a fine region (0.025 m) at the far
-// wall; the front enters the region through its truncated face from 0.42 s on. (At 0.683 s a
-// coarse particle goes through the floor, as in the uniform run above: the coarse level is
-// the same.) Measured: 1 084 births, 18 removals, at most 1 066 fine fluid particles (a full
+// wall; the front enters the region through its truncated face from 0.42 s on. (From 0.684 s
+// coarse particles go through the floor, as in the uniform run above: the coarse level is the
+// same.) Measured: 1 084 births, 18 removals, at most 1 066 fine fluid particles (a full
 // region holds 8 960); the fine volume lags the coarse water in the region by up to 45 % while
 // the front comes in (12 % to 1.5 s with numerics.collision_distance = 0.75); largest speed
 // 4.66 m/s; fine probes at most 1.8 kPa (band, x = 0.96 m) and 0.6 kPa (far wall). 15 s of CPU.
