@@ -8,7 +8,7 @@
 namespace overmps {
 
 // A field added to RunStats must be saved and loaded below (and checkpoint::kVersion raised).
-static_assert(sizeof(RunStats) == 232, "RunStats changed: update RunStats::save/load");
+static_assert(sizeof(RunStats) == 240, "RunStats changed: update RunStats::save/load");
 
 void RunStats::save(CheckpointWriter& w) const {
   w.tag("STAT");
@@ -25,8 +25,9 @@ void RunStats::save(CheckpointWriter& w) const {
   w.put(max_penetration_depth);
   w.put(max_above_roof);
   w.put(over_rim);
-  w.put(escaped);
-  w.put(escaped_at);
+  w.put(through_walls);
+  w.put(first_through_time);
+  w.put(first_through_at);
   w.put(max_speed_time);
   w.put(max_pressure);
   w.put(max_pressure_time);
@@ -55,8 +56,9 @@ void RunStats::load(CheckpointReader& r) {
   r.get(max_penetration_depth);
   r.get(max_above_roof);
   r.get(over_rim);
-  r.get(escaped);
-  r.get(escaped_at);
+  r.get(through_walls);
+  r.get(first_through_time);
+  r.get(first_through_at);
   r.get(max_speed_time);
   r.get(max_pressure);
   r.get(max_pressure_time);
