@@ -17,7 +17,9 @@ std::vector<std::int32_t> sortedRow(const NeighborList& nl, std::size_t i) {
 }
 }  // namespace
 
-TEST(CellList, EqualsBruteForceOnRandomParticles) {
+class CellListDivisions : public ::testing::TestWithParam<int> {};
+
+TEST_P(CellListDivisions, EqualsBruteForceOnRandomParticles) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Vec3> pos;
@@ -28,7 +30,7 @@ TEST(CellList, EqualsBruteForceOnRandomParticles) {
   std::vector<std::uint8_t> need(pos.size());
   for (std::size_t i = 0; i < need.size(); ++i) need[i] = i % 3 != 0;
   const double rc = 0.07;
-  CellList cl(Box{Vec3::Zero(), Vec3(1.0, 0.5, 0.7)}, rc);
+  CellList cl(Box{Vec3::Zero(), Vec3(1.0, 0.5, 0.7)}, rc, GetParam());
   cl.bin(pos);
   NeighborList fast, slow;
   cl.build(pos, need, fast);
@@ -42,6 +44,42 @@ TEST(CellList, EqualsBruteForceOnRandomParticles) {
   EXPECT_TRUE(fast.empty(0));  // need[0] == 0: no row
 }
 
+// Walls within the cut-off of some fluid particle must all be marked (a superset is allowed).
+TEST_P(CellListDivisions, MarkNearSeedsCoversEveryCandidateWithinTheCutoff) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> pos;
+  std::vector<std::uint8_t> seed, candidate;
+  for (int i = 0; i < 4000; ++i) {
+    pos.emplace_back(u(rng), u(rng), u(rng));
+    seed.push_back(i % 50 == 0);  // sparse seeds: most candidates are far from all of them
+    candidate.push_back(i % 50 != 0);
+  }
+  const double rc = 0.06;
+  CellList cl(Box{Vec3::Zero(), Vec3::Ones()}, rc, GetParam());
+  cl.bin(pos);
+  std::vector<std::uint8_t> need(pos.size(), 0);
+  cl.markNearSeeds(seed, candidate, need);
+  std::size_t near = 0, marked = 0;
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    marked += need[i];
+    if (!candidate[i]) {
+      EXPECT_FALSE(need[i]) << i;
+      continue;
+    }
+    bool within = false;
+    for (std::size_t j = 0; j < pos.size(); ++j) within = within || (seed[j] && (pos[j] - pos[i]).norm() < rc);
+    near += within;
+    if (within) {
+      EXPECT_TRUE(need[i]) << "candidate " << i << " is within the cut-off of a seed";
+    }
+  }
+  EXPECT_GT(near, 100u);
+  EXPECT_LT(marked, pos.size() - pos.size() / 50);  // far candidates stay unmarked
+}
+
+INSTANTIATE_TEST_SUITE_P(CellsPerCutoff, CellListDivisions, ::testing::Values(1, 2, 3));
+
 TEST(CellList, ForEachWithinFindsExactlyTheParticlesInRange) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -50,11 +88,14 @@ TEST(CellList, ForEachWithinFindsExactlyTheParticlesInRange) {
   CellList cl(Box{Vec3::Zero(), Vec3::Ones()}, 0.1);
   cl.bin(pos);
   const Vec3 x(0.5, 0.02, 0.97);
-  std::vector<std::int32_t> found, expect;
-  cl.forEachWithin(pos, x, 0.08, [&](std::int32_t j) { found.push_back(j); });
-  for (std::size_t j = 0; j < pos.size(); ++j)
-    if ((pos[j] - x).norm() < 0.08) expect.push_back(std::int32_t(j));
-  std::sort(found.begin(), found.end());
-  EXPECT_EQ(found, expect);
-  EXPECT_FALSE(expect.empty());
+  // Within the cut-off, and beyond it (a search radius of 2.5 cut-offs).
+  for (const double r : {0.08, 0.25}) {
+    std::vector<std::int32_t> found, expect;
+    cl.forEachWithin(pos, x, r, [&](std::int32_t j) { found.push_back(j); });
+    for (std::size_t j = 0; j < pos.size(); ++j)
+      if ((pos[j] - x).norm() < r) expect.push_back(std::int32_t(j));
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, expect) << "r = " << r;
+    EXPECT_FALSE(expect.empty());
+  }
 }
