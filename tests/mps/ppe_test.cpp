@@ -1,8 +1,14 @@
-// The PPE matrix: symmetric, diagonally dominant; its solve recovers a known pressure.
+// The PPE matrix: symmetric, diagonally dominant; its solve recovers a known pressure; the CG
+// behind it matches Eigen's and gives the same bits on any thread count.
 #include <gtest/gtest.h>
+#include <omp.h>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <cmath>
 
 #include "neighbors/CellList.hpp"
 #include "operators/Operators.hpp"
+#include "pressure/JacobiCg.hpp"
 #include "pressure/MixedSourcePpe.hpp"
 
 using namespace overmps;
@@ -90,4 +96,64 @@ TEST(MixedSourcePpe, SolvesForThePressureOfAKnownSource) {
   // Warm start from the answer: nothing left to do.
   const auto st2 = probe.solve(pb, p);
   EXPECT_LE(st2.iterations, 1);
+}
+
+namespace {
+/// A 7-point Laplacian on an m^3 grid with a small shift: symmetric positive definite, ill
+/// conditioned enough to need tens of iterations.
+Eigen::SparseMatrix<double, Eigen::RowMajor, int> gridLaplacian(int m) {
+  std::vector<Eigen::Triplet<double>> t;
+  auto id = [m](int i, int j, int k) { return (k * m + j) * m + i; };
+  for (int k = 0; k < m; ++k)
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i) {
+        t.emplace_back(id(i, j, k), id(i, j, k), 6.01);
+        if (i > 0) t.emplace_back(id(i, j, k), id(i - 1, j, k), -1.0);
+        if (i < m - 1) t.emplace_back(id(i, j, k), id(i + 1, j, k), -1.0);
+        if (j > 0) t.emplace_back(id(i, j, k), id(i, j - 1, k), -1.0);
+        if (j < m - 1) t.emplace_back(id(i, j, k), id(i, j + 1, k), -1.0);
+        if (k > 0) t.emplace_back(id(i, j, k), id(i, j, k - 1), -1.0);
+        if (k < m - 1) t.emplace_back(id(i, j, k), id(i, j, k + 1), -1.0);
+      }
+  Eigen::SparseMatrix<double, Eigen::RowMajor, int> a(m * m * m, m * m * m);
+  a.setFromTriplets(t.begin(), t.end());
+  a.makeCompressed();
+  return a;
+}
+}  // namespace
+
+TEST(JacobiCg, MatchesEigensIterationsAndDoesNotDependOnTheThreadCount) {
+  const auto a = gridLaplacian(24);  // 13 824 rows: several blocks of the dot products
+  const int n = int(a.rows());
+  Eigen::VectorXd b(n), x0(n);
+  for (int i = 0; i < n; ++i) {
+    b[i] = std::sin(0.37 * i) + 0.1;
+    x0[i] = 0.01 * std::cos(0.11 * i);
+  }
+  std::vector<double> diag(n);
+  for (int i = 0; i < n; ++i) diag[i] = a.coeff(i, i);
+  const CsrView view{n, a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr(), diag.data()};
+  const double tol = 1e-8;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double, Eigen::RowMajor, int>, Eigen::Lower | Eigen::Upper> ref;
+  ref.setTolerance(tol);
+  ref.setMaxIterations(1000);
+  ref.compute(a);
+  const Eigen::VectorXd xr = ref.solveWithGuess(b, x0);
+
+  std::vector<std::vector<double>> xs;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    std::vector<double> x(x0.data(), x0.data() + n);
+    JacobiCg cg;
+    const auto res = cg.solve(view, b.data(), x.data(), tol, 1000);
+    EXPECT_TRUE(res.converged);
+    EXPECT_EQ(res.iterations, int(ref.iterations()));
+    EXPECT_LE(res.error, tol);
+    const Eigen::VectorXd r = b - a * Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+    EXPECT_LE(r.norm(), 1.01 * tol * b.norm());
+    EXPECT_LT((Eigen::Map<const Eigen::VectorXd>(x.data(), n) - xr).norm(), 1e-6 * xr.norm());
+    xs.push_back(x);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(xs[0], xs[1]);  // bit for bit
 }

@@ -1,6 +1,5 @@
 #include "pressure/MixedSourcePpe.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
 #include <chrono>
 
 namespace overmps {
@@ -39,6 +38,7 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
   int* inner = a_.innerIndexPtr();
   double* val = a_.valuePtr();
   b_.resize(m);
+  diag_.resize(m);
 #pragma omp parallel for schedule(static)
   for (int r = 0; r <= m; ++r) outer[r] = rowNnz[r];
 #pragma omp parallel for schedule(static)
@@ -67,6 +67,7 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
     }
     inner[diagAt] = r;
     val[diagAt] = diag;
+    diag_[r] = diag;
     b_[r] = rhs;
   }
 }
@@ -79,19 +80,14 @@ PpeStats MixedSourcePpe::solve(const PpeProblem& pb, std::vector<double>& p) {
   st.rows = int(row_particle_.size());
   if (st.rows == 0) return st;
   t0 = std::chrono::steady_clock::now();
-  Eigen::VectorXd x0(st.rows);
-  for (int r = 0; r < st.rows; ++r) x0[r] = p[row_particle_[r]];
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double, Eigen::RowMajor, int>,
-                           Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>>
-      cg;
-  cg.setTolerance(tol_);
-  cg.setMaxIterations(max_iter_);
-  cg.compute(a_);
-  Eigen::VectorXd x = cg.solveWithGuess(b_, x0);
-  st.iterations = int(cg.iterations());
-  st.residual = cg.error();
-  st.converged = cg.info() == Eigen::Success;
-  for (int r = 0; r < st.rows; ++r) p[row_particle_[r]] = x[r];
+  x_.resize(st.rows);
+  for (int r = 0; r < st.rows; ++r) x_[r] = p[row_particle_[r]];
+  const CsrView a{st.rows, a_.outerIndexPtr(), a_.innerIndexPtr(), a_.valuePtr(), diag_.data()};
+  const auto res = cg_.solve(a, b_.data(), x_.data(), tol_, max_iter_);
+  st.iterations = res.iterations;
+  st.residual = res.error;
+  st.converged = res.converged;
+  for (int r = 0; r < st.rows; ++r) p[row_particle_[r]] = x_[r];
   st.solve_s = seconds(t0);
   return st;
 }

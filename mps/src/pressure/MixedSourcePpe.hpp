@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/SparseCore>
 
+#include "pressure/JacobiCg.hpp"
 #include "pressure/PressureSolver.hpp"
 
 namespace overmps {
@@ -11,7 +12,7 @@ namespace overmps {
 ///       = (1 - gamma) rho/dt <div u*>_i - gamma rho/dt^2 (n*_i - n0)/n0.
 /// Free-surface neighbours enter with p_j = 0; dummy and dry wall neighbours do not enter.
 /// Solved as the symmetric positive definite system -A p = -b by conjugate gradients with a
-/// Jacobi preconditioner, warm-started from the previous pressures.
+/// Jacobi preconditioner (JacobiCg), warm-started from the previous pressures.
 class MixedSourcePpe : public PressureSolver {
  public:
   MixedSourcePpe(double gamma, double compressibility, double tolerance, int max_iterations)
@@ -31,6 +32,8 @@ class MixedSourcePpe : public PressureSolver {
   int max_iter_;
   Eigen::SparseMatrix<double, Eigen::RowMajor, int> a_;
   Eigen::VectorXd b_;
+  std::vector<double> diag_, x_;
+  JacobiCg cg_;
   std::vector<std::int32_t> row_particle_;
   std::vector<std::int32_t> row_of_;
 };
