@@ -35,7 +35,10 @@ void Level::rebuildNeighbors() {
   // Rows for the fluid and for the wall particles within reach of some fluid particle. Dry
   // walls and all dummies get no row: nothing of theirs enters the step. One build over the
   // walls of cells next to fluid, then the walls that found no fluid are dropped.
-  std::vector<std::uint8_t> fluid(n), wall(n);
+  auto& fluid = fluid_;
+  auto& wall = wall_;
+  fluid.resize(n);
+  wall.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     fluid[i] = parts_.kind[i] == Kind::Fluid;
     wall[i] = parts_.kind[i] == Kind::Wall;
@@ -61,7 +64,7 @@ StepStats Level::step(double dt) {
   t0 = Clock::now();
   if (num_.sort_interval > 0 && steps_ % num_.sort_interval == 0) {
     cells_.bin(parts_.pos);
-    parts_.permute(cells_.sortedIndices());
+    parts_.permute(cells_.sortedIndices(), spare_);
   }
   rebuildNeighbors();
   times_.neighbors_s += since(t0);

@@ -79,7 +79,8 @@ class Level {
   std::unique_ptr<PressureSolver> pressure_;
   std::unique_ptr<SurfaceDetector> surface_;
   StepHooks* hooks_ = nullptr;
-  std::vector<std::uint8_t> need_, unknown_;
+  std::vector<std::uint8_t> need_, unknown_, fluid_, wall_;
+  Particles spare_;  // scratch for the reordering by cell
   std::vector<double> div_, vweight_, vpressure_, pself_;
   std::vector<Vec3> dv_, gextra_;
   long steps_ = 0;

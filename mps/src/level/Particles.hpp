@@ -20,6 +20,8 @@ struct Particles {
   void add(const Vec3& x, Kind k, const Vec3& v = Vec3::Zero());
   /// Reorders every array so that new index i holds old index order[i]; fixes wall_ref.
   void permute(const std::vector<std::int32_t>& order);
+  /// The same, with `spare` as scratch: its arrays keep their storage for the next call.
+  void permute(const std::vector<std::int32_t>& order, Particles& spare);
   /// Removes the particles flagged in `remove` (keeps order of the rest); fixes wall_ref.
   void erase(const std::vector<std::uint8_t>& remove);
   std::size_t count(Kind k) const;

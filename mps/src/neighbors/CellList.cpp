@@ -24,8 +24,8 @@ void CellList::bin(const std::vector<Vec3>& pos) {
   for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOfParticle_[i] + 1];
   for (std::size_t c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
   sorted_.resize(n);
-  std::vector<std::int32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[fill[cellOfParticle_[i]]++] = std::int32_t(i);
+  fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) sorted_[fill_[cellOfParticle_[i]]++] = std::int32_t(i);
 }
 
 void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need,
@@ -106,11 +106,14 @@ void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_
 
 void CellList::markNearSeeds(const std::vector<std::uint8_t>& seed,
                              const std::vector<std::uint8_t>& candidate,
-                             std::vector<std::uint8_t>& need) const {
+                             std::vector<std::uint8_t>& need) {
   const std::size_t cells = cellCount();
   // Cells holding a seed, dilated by the reach along x, then y, then z (separably: a box).
   const int reach = int(std::ceil(cutoff_ / cellSize_ - 1e-9));
-  std::vector<std::uint8_t> near(cells, 0), tmp(cells, 0);
+  auto& near = near_;
+  auto& tmp = tmp_;
+  near.assign(cells, 0);
+  tmp.assign(cells, 0);
   for (std::size_t i = 0; i < seed.size(); ++i)
     if (seed[i]) near[cellOfParticle_[i]] = 1;
   // 1-D dilation of one line of cells by a running count over the window [q - reach, q + reach].

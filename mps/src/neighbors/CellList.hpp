@@ -31,7 +31,7 @@ class CellList {
   /// cut-off's reach (in whole cells) of a cell holding a particle with seed[j] != 0: a superset
   /// of those within the cut-off of a seed; needs bin() first.
   void markNearSeeds(const std::vector<std::uint8_t>& seed, const std::vector<std::uint8_t>& candidate,
-                     std::vector<std::uint8_t>& need) const;
+                     std::vector<std::uint8_t>& need);
 
   /// Calls f(j) for every particle j within r of x (any r; cost grows as r^3), in cell order;
   /// needs bin() first.
@@ -72,7 +72,10 @@ class CellList {
   std::vector<std::int32_t> cellStart_;  // size cells + 1
   std::vector<std::int32_t> sorted_;
   std::vector<std::int32_t> cellOfParticle_;
-  std::vector<Vec3> sortedPos_;                     // pos[sorted_[k]], refreshed by build()
+  std::vector<Vec3> sortedPos_;  // pos[sorted_[k]], refreshed by build()
+  // Scratch kept from call to call: a fresh large vector costs page faults every step.
+  std::vector<std::int32_t> fill_;
+  std::vector<std::uint8_t> near_, tmp_;
   /// build(): the rows of one block of particles; data only grows, so steps reuse it.
   struct Chunk {
     std::vector<std::int32_t> data;

@@ -24,28 +24,27 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
   const double rho = pb.density, dt = pb.dt;
   const double diagCompress = rho * kappa_ / (dt * dt);
 
-  a_.resize(m, m);
-  std::vector<int> rowNnz(m + 1, 0);
+  // Straight into compressed rows (no triplets): count each row, then fill it in parallel.
+  outer_.resize(m + 1);
+  outer_[0] = 0;
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < m; ++r) {
     int k = 1;
     for (auto j : pb.nl.of(row_particle_[r])) k += row_of_[j] >= 0;
-    rowNnz[r + 1] = k;
+    outer_[r + 1] = k;
   }
-  for (int r = 0; r < m; ++r) rowNnz[r + 1] += rowNnz[r];
-  a_.resizeNonZeros(rowNnz[m]);
-  int* outer = a_.outerIndexPtr();
-  int* inner = a_.innerIndexPtr();
-  double* val = a_.valuePtr();
+  for (int r = 0; r < m; ++r) outer_[r + 1] += outer_[r];
+  inner_.resize(outer_[m]);
+  value_.resize(outer_[m]);
+  int* inner = inner_.data();
+  double* val = value_.data();
   b_.resize(m);
   diag_.resize(m);
-#pragma omp parallel for schedule(static)
-  for (int r = 0; r <= m; ++r) outer[r] = rowNnz[r];
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < m; ++r) {
     const std::size_t i = std::size_t(row_particle_[r]);
     const auto& xi = parts.pos[i];
-    int w = rowNnz[r];
+    int w = outer_[r];
     const int diagAt = w++;
     double diag = diagCompress;
     for (auto j : pb.nl.of(i)) {
@@ -82,7 +81,7 @@ PpeStats MixedSourcePpe::solve(const PpeProblem& pb, std::vector<double>& p) {
   t0 = std::chrono::steady_clock::now();
   x_.resize(st.rows);
   for (int r = 0; r < st.rows; ++r) x_[r] = p[row_particle_[r]];
-  const CsrView a{st.rows, a_.outerIndexPtr(), a_.innerIndexPtr(), a_.valuePtr(), diag_.data()};
+  const CsrView a{st.rows, outer_.data(), inner_.data(), value_.data(), diag_.data()};
   const auto res = cg_.solve(a, b_.data(), x_.data(), tol_, max_iter_);
   st.iterations = res.iterations;
   st.residual = res.error;

@@ -20,8 +20,11 @@ class MixedSourcePpe : public PressureSolver {
   PpeStats solve(const PpeProblem& problem, std::vector<double>& p) override;
 
   /// The assembled matrix and right-hand side of the last solve (for tests and benchmarks).
-  const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& matrix() const { return a_; }
-  const Eigen::VectorXd& rhs() const { return b_; }
+  Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> matrix() const {
+    const int m = int(row_particle_.size());
+    return {m, m, int(value_.size()), outer_.data(), inner_.data(), value_.data()};
+  }
+  Eigen::Map<const Eigen::VectorXd> rhs() const { return {b_.data(), Eigen::Index(b_.size())}; }
   const std::vector<std::int32_t>& rowParticle() const { return row_particle_; }
 
   /// Fills matrix(), rhs() and rowParticle() for the problem.
@@ -30,9 +33,10 @@ class MixedSourcePpe : public PressureSolver {
  private:
   double gamma_, kappa_, tol_;
   int max_iter_;
-  Eigen::SparseMatrix<double, Eigen::RowMajor, int> a_;
-  Eigen::VectorXd b_;
-  std::vector<double> diag_, x_;
+  // The matrix in compressed rows, diagonal first in each row; kept from step to step, so no
+  // allocation once the sizes have settled.
+  std::vector<int> outer_, inner_;
+  std::vector<double> value_, b_, diag_, x_;
   JacobiCg cg_;
   std::vector<std::int32_t> row_particle_;
   std::vector<std::int32_t> row_of_;

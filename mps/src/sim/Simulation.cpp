@@ -87,10 +87,10 @@ double Simulation::nextDt() const {
 }
 
 bool Simulation::step(double dt) {
-  const Particles backup = coarse_->particles();
-  Particles fineBackup;
+  // Copied into buffers kept from step to step: no allocation (and no fresh pages) per step.
+  backup_ = coarse_->particles();
   if (fine_) {
-    fineBackup = fine_->particles();
+    fine_backup_ = fine_->particles();
     coupling_->keepStart();  // the values sampled at the end of the last step are the start's
   }
   const auto st = coarse_->step(dt);
@@ -102,10 +102,10 @@ bool Simulation::step(double dt) {
     if (ok) umax = std::max(umax, fine_->maxFluidSpeed());
   }
   if (!ok) {
-    coarse_->particles() = backup;
+    coarse_->particles() = backup_;
     coarse_->rebuildNeighbors();
     if (fine_) {
-      fine_->particles() = fineBackup;
+      fine_->particles() = fine_backup_;
       fine_->rebuildNeighbors();
     }
     stats_.max_speed = std::max(stats_.max_speed, std::isfinite(umax) ? umax : 1e300);

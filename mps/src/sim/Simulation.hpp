@@ -82,6 +82,7 @@ class Simulation {
   double time_ = 0;
   double next_output_ = 0;
   RunStats stats_;
+  Particles backup_, fine_backup_;  ///< the state before the step, for a rollback
   double initial_volume_ = 0;
   std::size_t initial_fluid_ = 0;
 };
