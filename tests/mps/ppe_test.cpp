@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
 #include <cmath>
 
 #include "neighbors/CellList.hpp"
 #include "operators/Operators.hpp"
+#include "pressure/CoarseCorrection.hpp"
 #include "pressure/JacobiCg.hpp"
 #include "pressure/MixedSourcePpe.hpp"
 
@@ -70,15 +72,17 @@ TEST(MixedSourcePpe, MatrixIsSymmetricAndDiagonallyDominant) {
   EXPECT_EQ(core, 4 * 4 * 4);
 }
 
-TEST(MixedSourcePpe, SolvesForThePressureOfAKnownSource) {
+class PpePreconditioner : public ::testing::TestWithParam<double> {};
+
+TEST_P(PpePreconditioner, SolvesForThePressureOfAKnownSource) {
   // Manufactured solution: choose p*, set the divergence so that (9) holds with gamma = 0
-  // (rhs = rho/dt div), solve and compare.
+  // (rhs = rho/dt div), solve and compare; with Jacobi alone and with the coarse correction.
   Block b;
   const double rho = 1000, dt = 1e-3;
   std::vector<double> pstar(b.parts.size(), 0.0);
   for (std::size_t i = 0; i < b.parts.size(); ++i)
     if (b.unknown[i]) pstar[i] = 100.0 * (1.0 + b.parts.pos[i].x() + 2 * b.parts.pos[i].z());
-  MixedSourcePpe probe(0.0, 0.0, 1e-12, 5000);
+  MixedSourcePpe probe(0.0, 0.0, 1e-12, 5000, GetParam());
   std::vector<double> zero(b.parts.size(), 0.0);
   PpeProblem pb0{b.parts, b.nl, b.c, dt, rho, b.unknown, zero};
   probe.assemble(pb0);
@@ -98,12 +102,15 @@ TEST(MixedSourcePpe, SolvesForThePressureOfAKnownSource) {
   EXPECT_LE(st2.iterations, 1);
 }
 
+// Coarse cells of 0 (Jacobi alone) and of 2 spacings (aggregates of 8 in the 6^3 unknowns).
+INSTANTIATE_TEST_SUITE_P(CoarseCell, PpePreconditioner, ::testing::Values(0.0, 2.0));
+
 namespace {
 /// A 7-point Laplacian on an m^3 grid with a small shift: symmetric positive definite, ill
-/// conditioned enough to need tens of iterations.
-Eigen::SparseMatrix<double, Eigen::RowMajor, int> gridLaplacian(int m) {
+/// conditioned enough to need tens of iterations. Node (i, j, k) is row id(i, j, k).
+template <class Id>
+Eigen::SparseMatrix<double, Eigen::RowMajor, int> gridLaplacian(int m, Id id) {
   std::vector<Eigen::Triplet<double>> t;
-  auto id = [m](int i, int j, int k) { return (k * m + j) * m + i; };
   for (int k = 0; k < m; ++k)
     for (int j = 0; j < m; ++j)
       for (int i = 0; i < m; ++i) {
@@ -120,10 +127,13 @@ Eigen::SparseMatrix<double, Eigen::RowMajor, int> gridLaplacian(int m) {
   a.makeCompressed();
   return a;
 }
+Eigen::SparseMatrix<double, Eigen::RowMajor, int> gridLaplacian(int m) {
+  return gridLaplacian(m, [m](int i, int j, int k) { return (k * m + j) * m + i; });
+}
 }  // namespace
 
 TEST(JacobiCg, MatchesEigensIterationsAndDoesNotDependOnTheThreadCount) {
-  const auto a = gridLaplacian(24);  // 13 824 rows: several blocks of the dot products
+  const auto a = gridLaplacian(18);  // 5 832 rows: several blocks of the dot products
   const int n = int(a.rows());
   Eigen::VectorXd b(n), x0(n);
   for (int i = 0; i < n; ++i) {
@@ -152,6 +162,74 @@ TEST(JacobiCg, MatchesEigensIterationsAndDoesNotDependOnTheThreadCount) {
     const Eigen::VectorXd r = b - a * Eigen::Map<const Eigen::VectorXd>(x.data(), n);
     EXPECT_LE(r.norm(), 1.01 * tol * b.norm());
     EXPECT_LT((Eigen::Map<const Eigen::VectorXd>(x.data(), n) - xr).norm(), 1e-6 * xr.norm());
+    xs.push_back(x);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(xs[0], xs[1]);  // bit for bit
+}
+
+namespace {
+/// The grid Laplacian with each g^3 sub-block of the grid a contiguous run of rows (one
+/// aggregate); start gets the aggregate starts.
+Eigen::SparseMatrix<double, Eigen::RowMajor, int> blockedLaplacian(int m, int g, std::vector<int>& start) {
+  const int nb = m / g, g3 = g * g * g;
+  start.clear();
+  for (int c = 0; c <= nb * nb * nb; ++c) start.push_back(c * g3);
+  return gridLaplacian(m, [=](int i, int j, int k) {
+    const int block = ((k / g) * nb + j / g) * nb + i / g;
+    return block * g3 + ((k % g) * g + j % g) * g + i % g;
+  });
+}
+}  // namespace
+
+TEST(CoarseCorrection, CoarseMatrixIsTheGalerkinProduct) {
+  std::vector<int> start;
+  const auto a = blockedLaplacian(8, 2, start);  // 512 rows, 64 aggregates of 8
+  const int n = int(a.rows()), m = int(start.size()) - 1;
+  std::vector<double> diag(n);
+  for (int i = 0; i < n; ++i) diag[i] = a.coeff(i, i);
+  CoarseCorrection cc;
+  cc.setup({n, a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr(), diag.data()}, start);
+  ASSERT_EQ(cc.size(), m);
+  // A_c = P^T A P densely; then e_c = A_c^-1 P^T r must match the dense solve.
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(n, m);
+  for (int c = 0; c < m; ++c)
+    for (int i = start[c]; i < start[c + 1]; ++i) p(i, c) = 1;
+  const Eigen::MatrixXd ac = p.transpose() * Eigen::MatrixXd(a) * p;
+  Eigen::VectorXd r(n);
+  for (int i = 0; i < n; ++i) r[i] = std::cos(0.3 * i);
+  const Eigen::VectorXd ec = ac.ldlt().solve(p.transpose() * r);
+  cc.restrictResidual(r.data());
+  cc.solveCoarse();
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(cc.correction(i), ec[i / 8], 1e-12 * ec.cwiseAbs().maxCoeff()) << i;
+  EXPECT_EQ(cc.nonZeros(), 64 + 2 * 3 * 48);  // the 7-point pattern again, on the 4^3 aggregates
+}
+
+TEST(CoarseCorrection, TwoLevelCgNeedsFewerIterationsAndKeepsItsBits) {
+  std::vector<int> start;
+  const auto a = blockedLaplacian(20, 2, start);
+  const int n = int(a.rows());
+  std::vector<double> diag(n), b(n);
+  for (int i = 0; i < n; ++i) {
+    diag[i] = a.coeff(i, i);
+    b[i] = std::sin(0.37 * i) + 0.1;
+  }
+  const CsrView view{n, a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr(), diag.data()};
+  const double tol = 1e-8;
+  JacobiCg cg;
+  std::vector<double> xj(n, 0.0);
+  const auto jac = cg.solve(view, b.data(), xj.data(), tol, 2000);
+  std::vector<std::vector<double>> xs;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    CoarseCorrection cc;
+    cc.setup(view, start);
+    std::vector<double> x(n, 0.0);
+    const auto two = cg.solve(view, b.data(), x.data(), tol, 2000, &cc);
+    EXPECT_TRUE(two.converged);
+    EXPECT_LT(two.iterations, jac.iterations / 2) << "Jacobi took " << jac.iterations;
+    const Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(b.data(), n) - a * Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+    EXPECT_LE(r.norm(), 1.01 * tol * Eigen::Map<const Eigen::VectorXd>(b.data(), n).norm());
     xs.push_back(x);
   }
   omp_set_num_threads(omp_get_num_procs());

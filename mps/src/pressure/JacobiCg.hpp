@@ -4,6 +4,8 @@
 
 namespace overmps {
 
+class CoarseCorrection;
+
 /// A symmetric positive definite matrix in compressed rows (a view; the caller owns the arrays).
 struct CsrView {
   int rows = 0;
@@ -27,12 +29,14 @@ class JacobiCg {
     double error = 0;  ///< |b - A x| / |b|
     bool converged = true;
   };
-  /// x holds the start on entry and the solution on return.
-  Result solve(const CsrView& a, const double* b, double* x, double tolerance, int max_iterations);
+  /// x holds the start on entry and the solution on return. With `coarse` (set up for a) the
+  /// preconditioner is two-level, M^-1 = D^-1 + P A_c^-1 P^T (CoarseCorrection).
+  Result solve(const CsrView& a, const double* b, double* x, double tolerance, int max_iterations,
+               CoarseCorrection* coarse = nullptr);
 
  private:
-  std::vector<double> r_, p_, q_, inv_;
-  std::vector<double> part_a_, part_b_;
+  std::vector<double> r_, p_, q_, z_, inv_;
+  std::vector<double> part_a_, part_b_, part_c_;
 };
 
 }  // namespace overmps

@@ -1,6 +1,9 @@
 #include "pressure/MixedSourcePpe.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 
 namespace overmps {
 namespace {
@@ -9,16 +12,62 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-void MixedSourcePpe::assemble(const PpeProblem& pb) {
-  const auto& parts = pb.parts;
-  const std::size_t n = parts.size();
+void MixedSourcePpe::numberRows(const PpeProblem& pb) {
+  const auto& pos = pb.parts.pos;
+  const std::size_t n = pos.size();
   row_of_.assign(n, -1);
   row_particle_.clear();
   for (std::size_t i = 0; i < n; ++i)
-    if (pb.unknown[i]) {
-      row_of_[i] = std::int32_t(row_particle_.size());
-      row_particle_.push_back(std::int32_t(i));
+    if (pb.unknown[i]) row_particle_.push_back(std::int32_t(i));
+  aggregate_start_.clear();
+  if (coarse_cell_ > 0 && !row_particle_.empty()) {
+    // Rows grouped by cells of edge H over the unknowns' bounding box (a counting sort by cell,
+    // particle order within a cell): each cell's rows are one aggregate.
+    const double h = coarse_cell_ * pb.c.l0;
+    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+    for (auto i : row_particle_)
+      if (pos[i].allFinite()) {
+        lo = lo.cwiseMin(pos[i]);
+        hi = hi.cwiseMax(pos[i]);
+      }
+    std::array<long, 3> dims{1, 1, 1};
+    for (int a = 0; a < 3; ++a)
+      if (hi[a] >= lo[a]) dims[a] = std::min(long((hi[a] - lo[a]) / h) + 1, 1L << 20);
+    const long cells = dims[0] * dims[1] * dims[2];
+    auto key = [&](std::int32_t i) {
+      long k[3];
+      for (int a = 0; a < 3; ++a) {
+        const double v = std::floor((pos[i][a] - lo[a]) / h);
+        k[a] = std::isfinite(v) ? std::clamp(long(v), 0L, dims[a] - 1) : 0;
+      }
+      return (k[2] * dims[1] + k[1]) * dims[0] + k[0];
+    };
+    const std::size_t m = row_particle_.size();
+    if (cells <= long(4 * m + 1024)) {
+      cell_count_.assign(std::size_t(cells) + 1, 0);
+      for (auto i : row_particle_) ++cell_count_[std::size_t(key(i)) + 1];
+      for (long c = 0; c < cells; ++c) cell_count_[c + 1] += cell_count_[c];
+      sorted_rows_.resize(m);
+      for (auto i : row_particle_) sorted_rows_[cell_count_[key(i)]++] = i;
+      row_particle_.swap(sorted_rows_);
+    } else {  // a far splash stretches the box: sort by key instead
+      std::stable_sort(row_particle_.begin(), row_particle_.end(),
+                       [&](std::int32_t x, std::int32_t y) { return key(x) < key(y); });
     }
+    long last = -1;
+    for (std::size_t r = 0; r < m; ++r) {
+      const long k = key(row_particle_[r]);
+      if (k != last) aggregate_start_.push_back(int(r));
+      last = k;
+    }
+    aggregate_start_.push_back(int(m));
+  }
+  for (std::size_t r = 0; r < row_particle_.size(); ++r) row_of_[row_particle_[r]] = std::int32_t(r);
+}
+
+void MixedSourcePpe::assemble(const PpeProblem& pb) {
+  const auto& parts = pb.parts;
+  numberRows(pb);
   const int m = int(row_particle_.size());
   const double lapCoef = 2.0 * LevelConstants::d / (pb.c.lambda * pb.c.n0_lap);
   const double rho = pb.density, dt = pb.dt;
@@ -82,7 +131,12 @@ PpeStats MixedSourcePpe::solve(const PpeProblem& pb, std::vector<double>& p) {
   x_.resize(st.rows);
   for (int r = 0; r < st.rows; ++r) x_[r] = p[row_particle_[r]];
   const CsrView a{st.rows, outer_.data(), inner_.data(), value_.data(), diag_.data()};
-  const auto res = cg_.solve(a, b_.data(), x_.data(), tol_, max_iter_);
+  CoarseCorrection* coarse = nullptr;
+  if (!aggregate_start_.empty()) {
+    coarse_.setup(a, aggregate_start_);
+    coarse = &coarse_;
+  }
+  const auto res = cg_.solve(a, b_.data(), x_.data(), tol_, max_iter_, coarse);
   st.iterations = res.iterations;
   st.residual = res.error;
   st.converged = res.converged;

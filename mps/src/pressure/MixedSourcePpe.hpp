@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/SparseCore>
 
+#include "pressure/CoarseCorrection.hpp"
 #include "pressure/JacobiCg.hpp"
 #include "pressure/PressureSolver.hpp"
 
@@ -11,12 +12,18 @@ namespace overmps {
 ///   2d/(lambda n0) sum_j (p_j - p_i) W_ij - rho kappa / dt^2 p_i
 ///       = (1 - gamma) rho/dt <div u*>_i - gamma rho/dt^2 (n*_i - n0)/n0.
 /// Free-surface neighbours enter with p_j = 0; dummy and dry wall neighbours do not enter.
-/// Solved as the symmetric positive definite system -A p = -b by conjugate gradients with a
-/// Jacobi preconditioner (JacobiCg), warm-started from the previous pressures.
+/// Solved as the symmetric positive definite system -A p = -b by conjugate gradients
+/// (JacobiCg), warm-started from the previous pressures, preconditioned by Jacobi plus a
+/// coarse correction over aggregates of the unknowns (CoarseCorrection): at 0.02 m on the
+/// Kleefsman scene 23 iterations instead of 100 (README, "Performance").
 class MixedSourcePpe : public PressureSolver {
  public:
-  MixedSourcePpe(double gamma, double compressibility, double tolerance, int max_iterations)
-      : gamma_(gamma), kappa_(compressibility), tol_(tolerance), max_iter_(max_iterations) {}
+  /// coarse_cell > 0: the aggregates are the unknowns in each cell of edge coarse_cell
+  /// spacings; 0: Jacobi alone.
+  MixedSourcePpe(double gamma, double compressibility, double tolerance, int max_iterations,
+                 double coarse_cell = 0)
+      : gamma_(gamma), kappa_(compressibility), tol_(tolerance), max_iter_(max_iterations),
+        coarse_cell_(coarse_cell) {}
   PpeStats solve(const PpeProblem& problem, std::vector<double>& p) override;
 
   /// The assembled matrix and right-hand side of the last solve (for tests and benchmarks).
@@ -31,8 +38,16 @@ class MixedSourcePpe : public PressureSolver {
   void assemble(const PpeProblem& problem);
 
  private:
+  /// Row r <-> particle row_particle_[r]; two-level: grouped by aggregate (aggregate_start_).
+  void numberRows(const PpeProblem& problem);
+
   double gamma_, kappa_, tol_;
   int max_iter_;
+  double coarse_cell_;
+  std::vector<int> aggregate_start_;
+  std::vector<long> cell_count_;
+  std::vector<std::int32_t> sorted_rows_;
+  CoarseCorrection coarse_;
   // The matrix in compressed rows, diagonal first in each row; kept from step to step, so no
   // allocation once the sizes have settled.
   std::vector<int> outer_, inner_;

@@ -30,6 +30,9 @@ struct Numerics {
   double surface_density_ratio = 0.8;  ///< also surface when n < ratio * n0 (isolated particles)
   double ppe_tolerance = 1.0e-6;   ///< relative residual of the CG solve
   int ppe_max_iterations = 2000;
+  /// Edge of the cells that group the PPE unknowns into the aggregates of the two-level
+  /// preconditioner, in spacings; 0: Jacobi alone (README, "Performance").
+  double ppe_coarse_cell = 4.0;
   double compressibility = 4.5e-10;  ///< 1/Pa, water's; Ikeda et al. 2001 quasi-compressibility
   double collision_distance = 0.5;   ///< in spacings; pairs closer than this collide
   double restitution = 0.2;          ///< coefficient of the collision model (Lee et al. 2011)

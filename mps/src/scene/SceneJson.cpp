@@ -34,6 +34,7 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
                    {"surface_density_ratio", n.surface_density_ratio},
                    {"ppe_tolerance", n.ppe_tolerance},
                    {"ppe_max_iterations", n.ppe_max_iterations},
+                   {"ppe_coarse_cell", n.ppe_coarse_cell},
                    {"compressibility", n.compressibility},
                    {"collision_distance", n.collision_distance},
                    {"restitution", n.restitution},

@@ -184,7 +184,7 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
               {"re_number_density", "re_laplacian", "gamma", "surface_threshold",
                "surface_density_ratio", "ppe_tolerance", "ppe_max_iterations", "compressibility",
                "collision_distance", "restitution", "wall_layers", "clamp_negative_pressure",
-               "max_speed", "probe_radius", "sort_interval", "gradient"});
+               "max_speed", "probe_radius", "sort_interval", "gradient", "ppe_coarse_cell"});
   auto get = [&](const char* key, double& v, auto check) {
     if (n[key]) v = (r.*check)(n[key], k + "." + key);
   };
@@ -194,6 +194,7 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   get("surface_threshold", num.surface_threshold, &Reader::positive);
   get("surface_density_ratio", num.surface_density_ratio, &Reader::nonNegative);
   get("ppe_tolerance", num.ppe_tolerance, &Reader::positive);
+  get("ppe_coarse_cell", num.ppe_coarse_cell, &Reader::nonNegative);
   get("compressibility", num.compressibility, &Reader::nonNegative);
   get("collision_distance", num.collision_distance, &Reader::nonNegative);
   get("restitution", num.restitution, &Reader::nonNegative);
@@ -211,6 +212,8 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
       r.fail(n["gradient"], k + ".gradient", "must be 'minimum', 'conservative' or 'difference'");
   }
   if (num.gamma > 1) r.fail(n["gamma"], k + ".gamma", "must lie in [0, 1]");
+  if (num.ppe_coarse_cell > 0 && num.ppe_coarse_cell < 1)
+    r.fail(n["ppe_coarse_cell"], k + ".ppe_coarse_cell", "must be 0 (Jacobi alone) or at least 1 spacing");
   if (num.re_number_density < 1.0 || num.re_laplacian < 1.0)
     r.fail(n, k, "kernel radii below 1 spacing have no neighbours");
 }
