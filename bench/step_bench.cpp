@@ -1,6 +1,7 @@
 // Cost of the parts of a step against particle count (issue 6): neighbour search, PPE
 // assembly, one PPE solve, one full step, for a still-water block of about N fluid particles
-// in its tank (walls and dummies included in the level). Run:
+// in its tank (walls and dummies included in the level); the PPE solve with Jacobi alone and
+// with the two-level preconditioner (second argument: coarse cell, 0 = Jacobi). Run:
 //   cmake -S . -B build -DOVERMPS_BENCH=ON && cmake --build build --target overmps_bench
 //   build/bin/overmps_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -76,6 +77,7 @@ static void PpeAssembly(benchmark::State& st) {
   setCounters(st, l);
 }
 
+/// Args: particles, coarse cell of the preconditioner in spacings (0: Jacobi alone).
 static void PpeSolve(benchmark::State& st) {
   Level& l = levelFor(st.range(0));
   const auto& p = l.particles();
@@ -86,7 +88,7 @@ static void PpeSolve(benchmark::State& st) {
     if (p.kind[i] == Kind::Fluid && p.pos[i].z() < l.spacing()) div[i] = -9.8 * 1e-3 / l.spacing();
   const double dt = blockScene(st.range(0)).max_dt;
   PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
-  MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 5000);
+  MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 5000, double(st.range(1)), Numerics{}.ppe_coarse_size);
   int iterations = 0;
   for (auto _ : st) {
     st.PauseTiming();
@@ -107,6 +109,9 @@ static void FullStep(benchmark::State& st) {
 
 BENCHMARK(NeighbourSearch)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(PpeAssembly)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(PpeSolve)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(PpeSolve)
+    ->ArgsProduct({{10000, 100000, 1000000}, {0, long(Numerics{}.ppe_coarse_cell)}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 BENCHMARK(FullStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -60,6 +60,15 @@ TEST(SceneLoader, OverridesApplyBeforeValidation) {
   EXPECT_DOUBLE_EQ(s.numerics.gamma, 0.05);
   EXPECT_DOUBLE_EQ(s.fluid[0].max.x(), 0.3);
   EXPECT_THROW(loadSceneFromString(kGood, "good.yaml", {"resolution.spacing=-1"}), SceneError);
+  // The PPE preconditioner: 0 is Jacobi alone, a coarse cell below one spacing is refused.
+  EXPECT_DOUBLE_EQ(loadSceneFromString(kGood, "good.yaml", {"numerics.ppe_coarse_cell=0"}).numerics.ppe_coarse_cell, 0.0);
+  try {
+    loadSceneFromString(kGood, "good.yaml", {"numerics.ppe_coarse_cell=0.5"});
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key(), "numerics.ppe_coarse_cell");
+  }
+  EXPECT_THROW(loadSceneFromString(kGood, "good.yaml", {"numerics.ppe_coarse_size=0"}), SceneError);
   EXPECT_THROW(loadSceneFromString(kGood, "good.yaml", {"novalue"}), SceneError);
 }
 

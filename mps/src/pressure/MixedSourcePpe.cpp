@@ -23,7 +23,9 @@ void MixedSourcePpe::numberRows(const PpeProblem& pb) {
   if (coarse_cell_ > 0 && !row_particle_.empty()) {
     // Rows grouped by cells of edge H over the unknowns' bounding box (a counting sort by cell,
     // particle order within a cell): each cell's rows are one aggregate.
-    const double h = coarse_cell_ * pb.c.l0;
+    // The coarse system is solved exactly (cost ~ aggregates^2): on large problems the cells
+    // grow so that there are about coarse_size_ of them when full.
+    const double h = pb.c.l0 * std::max(coarse_cell_, std::cbrt(double(row_particle_.size()) / coarse_size_));
     Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
     for (auto i : row_particle_)
       if (pos[i].allFinite()) {

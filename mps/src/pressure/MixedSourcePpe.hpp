@@ -19,11 +19,12 @@ namespace overmps {
 class MixedSourcePpe : public PressureSolver {
  public:
   /// coarse_cell > 0: the aggregates are the unknowns in each cell of edge coarse_cell
-  /// spacings; 0: Jacobi alone.
+  /// spacings, or of the larger edge at which full cells would number coarse_size; 0: Jacobi
+  /// alone.
   MixedSourcePpe(double gamma, double compressibility, double tolerance, int max_iterations,
-                 double coarse_cell = 0)
+                 double coarse_cell = 0, double coarse_size = 2000)
       : gamma_(gamma), kappa_(compressibility), tol_(tolerance), max_iter_(max_iterations),
-        coarse_cell_(coarse_cell) {}
+        coarse_cell_(coarse_cell), coarse_size_(coarse_size) {}
   PpeStats solve(const PpeProblem& problem, std::vector<double>& p) override;
 
   /// The assembled matrix and right-hand side of the last solve (for tests and benchmarks).
@@ -43,7 +44,7 @@ class MixedSourcePpe : public PressureSolver {
 
   double gamma_, kappa_, tol_;
   int max_iter_;
-  double coarse_cell_;
+  double coarse_cell_, coarse_size_;
   std::vector<int> aggregate_start_;
   std::vector<long> cell_count_;
   std::vector<std::int32_t> sorted_rows_;

@@ -33,6 +33,9 @@ struct Numerics {
   /// Edge of the cells that group the PPE unknowns into the aggregates of the two-level
   /// preconditioner, in spacings; 0: Jacobi alone (README, "Performance").
   double ppe_coarse_cell = 4.0;
+  /// The cells grow beyond ppe_coarse_cell on large problems so that the coarse system, solved
+  /// exactly at a cost ~ size^2, has about this many rows.
+  int ppe_coarse_size = 2000;
   double compressibility = 4.5e-10;  ///< 1/Pa, water's; Ikeda et al. 2001 quasi-compressibility
   double collision_distance = 0.5;   ///< in spacings; pairs closer than this collide
   double restitution = 0.2;          ///< coefficient of the collision model (Lee et al. 2011)

@@ -35,6 +35,7 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
                    {"ppe_tolerance", n.ppe_tolerance},
                    {"ppe_max_iterations", n.ppe_max_iterations},
                    {"ppe_coarse_cell", n.ppe_coarse_cell},
+                   {"ppe_coarse_size", n.ppe_coarse_size},
                    {"compressibility", n.compressibility},
                    {"collision_distance", n.collision_distance},
                    {"restitution", n.restitution},

@@ -184,7 +184,8 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
               {"re_number_density", "re_laplacian", "gamma", "surface_threshold",
                "surface_density_ratio", "ppe_tolerance", "ppe_max_iterations", "compressibility",
                "collision_distance", "restitution", "wall_layers", "clamp_negative_pressure",
-               "max_speed", "probe_radius", "sort_interval", "gradient", "ppe_coarse_cell"});
+               "max_speed", "probe_radius", "sort_interval", "gradient", "ppe_coarse_cell",
+               "ppe_coarse_size"});
   auto get = [&](const char* key, double& v, auto check) {
     if (n[key]) v = (r.*check)(n[key], k + "." + key);
   };
@@ -203,6 +204,8 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   if (n["ppe_max_iterations"])
     num.ppe_max_iterations = r.integer(n["ppe_max_iterations"], k + ".ppe_max_iterations", 1, 1000000);
   if (n["wall_layers"]) num.wall_layers = r.integer(n["wall_layers"], k + ".wall_layers", 2, 8);
+  if (n["ppe_coarse_size"])
+    num.ppe_coarse_size = r.integer(n["ppe_coarse_size"], k + ".ppe_coarse_size", 1, 1000000);
   if (n["sort_interval"]) num.sort_interval = r.integer(n["sort_interval"], k + ".sort_interval", 0, 1000000);
   if (n["clamp_negative_pressure"])
     num.clamp_negative_pressure = r.boolean(n["clamp_negative_pressure"], k + ".clamp_negative_pressure");

@@ -19,7 +19,8 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
                  scene.numerics.wall_layers, clip};
   const auto& n = scene.numerics;
   auto ppe = std::make_unique<MixedSourcePpe>(n.gamma, n.compressibility, n.ppe_tolerance,
-                                              n.ppe_max_iterations, n.ppe_coarse_cell);
+                                              n.ppe_max_iterations, n.ppe_coarse_cell,
+                                              n.ppe_coarse_size);
   auto surface = std::make_unique<AsymmetrySurfaceDetector>(n.surface_threshold, n.surface_density_ratio);
   return std::make_unique<Level>(generateParticles(g), spacing,
                                  Level::Physics{scene.density, scene.viscosity, scene.gravity}, n,
