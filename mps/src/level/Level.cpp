@@ -46,6 +46,7 @@ void Level::rebuildNeighbors() {
   need_ = fluid;
   cells_.markNearSeeds(fluid, wall, need_);
   cells_.build(parts_.pos, need_, nl_);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!wall[i] || !need_[i]) continue;
     bool wet = false;
@@ -53,6 +54,20 @@ void Level::rebuildNeighbors() {
     // A dry wall keeps its (unused) row; every later loop skips particles with need_ == 0.
     if (!wet) need_[i] = 0;
   }
+  listParticles(true);
+}
+
+/// The loops below run over these lists rather than over all particles with a test: a static
+/// schedule then gives each thread the same number of rows, wherever the water is.
+void Level::listParticles(bool rows) {
+  const std::size_t n = parts_.size();
+  fluidIdx_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (parts_.kind[i] == Kind::Fluid) fluidIdx_.push_back(std::int32_t(i));
+  if (!rows) return;
+  rowIdx_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (need_[i]) rowIdx_.push_back(std::int32_t(i));
 }
 
 StepStats Level::step(double dt) {
@@ -90,18 +105,20 @@ StepStats Level::step(double dt) {
 
 void Level::explicitStep(double dt) {
   const std::size_t n = parts_.size();
-  dv_.assign(n, Vec3::Zero());
+  listParticles(false);  // births and removals since the last build change the indices
+  dv_.resize(n);
   const bool viscous = phys_.viscosity > 0 && nl_.start.size() == n + 1;
+  const long nf = long(fluidIdx_.size());
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (parts_.kind[i] != Kind::Fluid) continue;
+  for (long f = 0; f < nf; ++f) {
+    const std::size_t i = std::size_t(fluidIdx_[f]);
     Vec3 a = phys_.gravity;
     if (viscous) a += phys_.viscosity * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
     dv_[i] = dt * a;
   }
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (parts_.kind[i] != Kind::Fluid) continue;
+  for (long f = 0; f < nf; ++f) {
+    const std::size_t i = std::size_t(fluidIdx_[f]);
     parts_.vel[i] += dv_[i];
     parts_.pos[i] += dt * parts_.vel[i];
   }
@@ -116,12 +133,12 @@ int Level::collide(double dt) {
   const double dc = num_.collision_distance * c_.l0;
   if (dc <= 0) return 0;
   const double dc2 = dc * dc, e = num_.restitution;
-  const std::size_t n = parts_.size();
-  dv_.assign(n, Vec3::Zero());
+  dv_.resize(parts_.size());
   int count = 0;
+  const long nf = long(fluidIdx_.size());
 #pragma omp parallel for schedule(static) reduction(+ : count)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (parts_.kind[i] != Kind::Fluid) continue;
+  for (long f = 0; f < nf; ++f) {
+    const std::size_t i = std::size_t(fluidIdx_[f]);
     Vec3 du = Vec3::Zero();
     for (auto j : nl_.of(i)) {
       const Vec3 r = parts_.pos[j] - parts_.pos[i];
@@ -138,7 +155,8 @@ int Level::collide(double dt) {
   }
   if (count > 0) {
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (long f = 0; f < nf; ++f) {
+      const std::size_t i = std::size_t(fluidIdx_[f]);
       parts_.vel[i] += dv_[i];
       parts_.pos[i] += dt * dv_[i];
     }
@@ -147,10 +165,23 @@ int Level::collide(double dt) {
 }
 
 void Level::densityAndSurface() {
-  const std::size_t n = parts_.size();
+  // n_i = sum_j W(|r_j - r_i|), keeping each W: the positions stay put until the correction,
+  // so the divergence, the PPE and the gradient read them instead of evaluating (3) again.
+  pairw_.resize(nl_.index.size());
+  std::fill(parts_.n.begin(), parts_.n.end(), 0.0);
+  const long rows = long(rowIdx_.size());
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    parts_.n[i] = need_[i] ? ops::numberDensity(parts_.pos, nl_, c_.w_n, i) : 0.0;
+  for (long q = 0; q < rows; ++q) {
+    const std::size_t i = std::size_t(rowIdx_[q]);
+    const auto row = nl_.of(i);
+    double* w = pairw_.data() + nl_.start[i];
+    double s = 0;
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      w[k] = c_.w_n((parts_.pos[row[k]] - parts_.pos[i]).norm());
+      s += w[k];
+    }
+    parts_.n[i] = s;
+  }
   std::fill(parts_.surface.begin(), parts_.surface.end(), std::uint8_t(0));
   surface_->detect(parts_, nl_, c_, need_);
 }
@@ -159,13 +190,16 @@ PpeStats Level::solvePressure(double dt) {
   const std::size_t n = parts_.size();
   unknown_.assign(n, 0);
   div_.assign(n, 0.0);
+  const long rows = long(rowIdx_.size());
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!need_[i] || parts_.surface[i]) continue;
+  for (long q = 0; q < rows; ++q) {
+    const std::size_t i = std::size_t(rowIdx_[q]);
+    if (parts_.surface[i]) continue;
     unknown_[i] = 1;
-    div_[i] = ops::divergence(parts_.pos, parts_.vel, nl_, c_, i);
+    div_[i] = ops::divergence(parts_.pos, parts_.vel, nl_, c_, i, ops::Stored{pairw_.data() + nl_.start[i]});
   }
   PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, div_};
+  if (c_.w_lap.re == c_.w_n.re) pb.pair_weights = &pairw_;
   if (hooks_ && hooks_->ppeCorrection(*this, vweight_, vpressure_)) {
     pb.virtual_weight = &vweight_;
     pb.virtual_pressure = &vpressure_;
@@ -197,26 +231,28 @@ void Level::correct(double dt) {
   const double k = dt / phys_.density;
   const bool minimumGradient = num_.gradient == "minimum";
   const bool differenceGradient = num_.gradient == "difference";
-  dv_.assign(n, Vec3::Zero());
+  dv_.resize(n);
+  const long nf = long(fluidIdx_.size());
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (parts_.kind[i] != Kind::Fluid) continue;
+  for (long f = 0; f < nf; ++f) {
+    const std::size_t i = std::size_t(fluidIdx_[f]);
     Vec3 g;
+    const ops::Stored w{pairw_.data() + nl_.start[i]};
     if (withRef && !std::isnan(pself_[i])) {
       // A truncated boundary gives the value of the p_i slot of (5) itself: p_cell for (18),
       // -p_cell for (17).
-      g = ops::gradient(parts_.pos, parts_.p, pself_[i], nl_, c_, i) + gextra_[i];
+      g = ops::gradient(parts_.pos, parts_.p, pself_[i], nl_, c_, i, w) + gextra_[i];
     } else if (minimumGradient) {
-      g = ops::gradientMinimum(parts_.pos, parts_.p, parts_.p[i], nl_, c_, i);
+      g = ops::gradientMinimum(parts_.pos, parts_.p, parts_.p[i], nl_, c_, i, w);
     } else {
-      g = ops::gradient(parts_.pos, parts_.p, differenceGradient ? -parts_.p[i] : parts_.p[i], nl_, c_, i);
+      g = ops::gradient(parts_.pos, parts_.p, differenceGradient ? -parts_.p[i] : parts_.p[i], nl_, c_, i, w);
     }
     dv_[i] = -k * g;
   }
   // Applied after all gradients are known: they read the neighbours' positions.
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (parts_.kind[i] != Kind::Fluid) continue;
+  for (long f = 0; f < nf; ++f) {
+    const std::size_t i = std::size_t(fluidIdx_[f]);
     parts_.vel[i] += dv_[i];
     parts_.pos[i] += dt * dv_[i];
   }

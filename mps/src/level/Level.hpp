@@ -69,6 +69,8 @@ class Level {
   void densityAndSurface();
   PpeStats solvePressure(double dt);
   void correct(double dt);
+  /// The fluid (and, with rows, the particles with a row) as index lists.
+  void listParticles(bool rows);
 
   Particles parts_;
   LevelConstants c_;
@@ -81,7 +83,9 @@ class Level {
   StepHooks* hooks_ = nullptr;
   std::vector<std::uint8_t> need_, unknown_, fluid_, wall_;
   Particles spare_;  // scratch for the reordering by cell
+  std::vector<std::int32_t> fluidIdx_, rowIdx_;  // the fluid; the particles with a row
   std::vector<double> div_, vweight_, vpressure_, pself_;
+  std::vector<double> pairw_;  // W(|r_j - r_i|) per neighbour-list entry, at this step's r*
   std::vector<Vec3> dv_, gextra_;
   long steps_ = 0;
   PhaseTimes times_;

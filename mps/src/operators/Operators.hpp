@@ -2,6 +2,7 @@
 // The particle interaction models of section 2 of the paper, for one particle i.
 // Each takes the level's constants; sums run over the neighbour row of i (j != i).
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "level/Particles.hpp"
@@ -9,6 +10,19 @@
 #include "operators/LevelConstants.hpp"
 
 namespace overmps::ops {
+
+/// Where the kernel value W(|r_j - r_i|) of the k-th pair of a row comes from: the kernel of
+/// the distance, or a row of weights stored when the positions were the same (PairWeights in
+/// Level: the sqrt and the division of (3) once per pair and step instead of once per use).
+/// Both give the same bits: the stored value was computed by the same expression.
+struct FromKernel {
+  const Kernel& w;
+  double operator()(std::size_t, double r2) const { return w(std::sqrt(r2)); }
+};
+struct Stored {
+  const double* w;  ///< the row's weights, w[k] for the k-th neighbour
+  double operator()(std::size_t k, double) const { return w[k]; }
+};
 
 /// Particle number density:  n_i = sum_j W(|r_j - r_i|).
 inline double numberDensity(const std::vector<Vec3>& x, const NeighborList& nl, const Kernel& w,
@@ -20,16 +34,23 @@ inline double numberDensity(const std::vector<Vec3>& x, const NeighborList& nl, 
 
 /// Divergence, eq. (6):
 ///   <div V>_i = d/n0 sum_j (V_j - V_i).(r_j - r_i) / |r_j - r_i|^2 W(|r_j - r_i|).
-inline double divergence(const std::vector<Vec3>& x, const std::vector<Vec3>& v,
-                         const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+template <class Weight>
+double divergence(const std::vector<Vec3>& x, const std::vector<Vec3>& v, const NeighborList& nl,
+                  const LevelConstants& c, std::size_t i, const Weight& w) {
   double s = 0;
-  for (auto j : nl.of(i)) {
+  const auto row = nl.of(i);
+  for (std::size_t k = 0; k < row.size(); ++k) {
+    const auto j = row[k];
     const Vec3 r = x[j] - x[i];
     const double r2 = r.squaredNorm();
     if (r2 <= 0) continue;
-    s += (v[j] - v[i]).dot(r) / r2 * c.w_n(std::sqrt(r2));
+    s += (v[j] - v[i]).dot(r) / r2 * w(k, r2);
   }
   return LevelConstants::d / c.n0 * s;
+}
+inline double divergence(const std::vector<Vec3>& x, const std::vector<Vec3>& v,
+                         const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+  return divergence(x, v, nl, c, i, FromKernel{c.w_n});
 }
 
 /// Laplacian of a vector field, eq. (7):
@@ -52,35 +73,49 @@ inline double laplacian(const std::vector<Vec3>& x, const std::vector<double>& p
 /// Conservative pressure gradient, eq. (5), with p_i replaced by p_self (= p_i normally,
 /// = p_cell in an imaginary cell, eq. (18)):
 ///   <grad p>_i = d/n0 sum_j (p_j + p_self) / |r_j - r_i|^2 (r_j - r_i) W(|r_j - r_i|).
-inline Vec3 gradient(const std::vector<Vec3>& x, const std::vector<double>& p, double p_self,
-                     const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+template <class Weight>
+Vec3 gradient(const std::vector<Vec3>& x, const std::vector<double>& p, double p_self,
+              const NeighborList& nl, const LevelConstants& c, std::size_t i, const Weight& w) {
   Vec3 s = Vec3::Zero();
-  for (auto j : nl.of(i)) {
+  const auto row = nl.of(i);
+  for (std::size_t k = 0; k < row.size(); ++k) {
+    const auto j = row[k];
     const Vec3 r = x[j] - x[i];
     const double r2 = r.squaredNorm();
     if (r2 <= 0) continue;
-    s += (p[j] + p_self) / r2 * c.w_n(std::sqrt(r2)) * r;
+    s += (p[j] + p_self) / r2 * w(k, r2) * r;
   }
   return LevelConstants::d / c.n0 * s;
+}
+inline Vec3 gradient(const std::vector<Vec3>& x, const std::vector<double>& p, double p_self,
+                     const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+  return gradient(x, p, p_self, nl, c, i, FromKernel{c.w_n});
 }
 
 /// Gradient of Koshizuka & Oka (1996):
 ///   <grad p>_i = d/n0 sum_j (p_j - p_min,i) / |r_j - r_i|^2 (r_j - r_i) W(|r_j - r_i|),
 /// p_min,i the smallest pressure among i and its neighbours: every pair term is repulsive.
-inline Vec3 gradientMinimum(const std::vector<Vec3>& x, const std::vector<double>& p,
-                            double p_self, const NeighborList& nl, const LevelConstants& c,
-                            std::size_t i) {
+template <class Weight>
+Vec3 gradientMinimum(const std::vector<Vec3>& x, const std::vector<double>& p, double p_self,
+                     const NeighborList& nl, const LevelConstants& c, std::size_t i, const Weight& w) {
   double pmin = p_self;
   for (auto j : nl.of(i))
     if ((x[j] - x[i]).squaredNorm() < c.w_n.re * c.w_n.re) pmin = std::min(pmin, p[j]);
   Vec3 s = Vec3::Zero();
-  for (auto j : nl.of(i)) {
+  const auto row = nl.of(i);
+  for (std::size_t k = 0; k < row.size(); ++k) {
+    const auto j = row[k];
     const Vec3 r = x[j] - x[i];
     const double r2 = r.squaredNorm();
     if (r2 <= 0) continue;
-    s += (p[j] - pmin) / r2 * c.w_n(std::sqrt(r2)) * r;
+    s += (p[j] - pmin) / r2 * w(k, r2) * r;
   }
   return LevelConstants::d / c.n0 * s;
+}
+inline Vec3 gradientMinimum(const std::vector<Vec3>& x, const std::vector<double>& p,
+                            double p_self, const NeighborList& nl, const LevelConstants& c,
+                            std::size_t i) {
+  return gradientMinimum(x, p, p_self, nl, c, i, FromKernel{c.w_n});
 }
 
 /// Asymmetry vector of the neighbourhood, eq. (10):

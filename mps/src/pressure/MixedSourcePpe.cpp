@@ -91,6 +91,7 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
   double* val = value_.data();
   b_.resize(m);
   diag_.resize(m);
+  const double* pw = pb.pair_weights ? pb.pair_weights->data() : nullptr;
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < m; ++r) {
     const std::size_t i = std::size_t(row_particle_[r]);
@@ -98,10 +99,13 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
     int w = outer_[r];
     const int diagAt = w++;
     double diag = diagCompress;
-    for (auto j : pb.nl.of(i)) {
+    const auto nbrs = pb.nl.of(i);
+    const double* stored = pw ? pw + pb.nl.start[i] : nullptr;
+    for (std::size_t k = 0; k < nbrs.size(); ++k) {
+      const auto j = nbrs[k];
       const bool inSystem = row_of_[j] >= 0;
       if (!inSystem && !parts.surface[j]) continue;  // dummy or dry wall: no contribution
-      const double wij = lapCoef * pb.c.w_lap((parts.pos[j] - xi).norm());
+      const double wij = lapCoef * (stored ? stored[k] : pb.c.w_lap((parts.pos[j] - xi).norm()));
       diag += wij;
       if (inSystem) {
         inner[w] = row_of_[j];

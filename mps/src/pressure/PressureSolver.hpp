@@ -21,6 +21,9 @@ struct PpeProblem {
   /// added to the diagonal, and the matching right-hand side c (n0 - n*_i) p_cell.
   const std::vector<double>* virtual_weight = nullptr;
   const std::vector<double>* virtual_pressure = nullptr;
+  /// Optional: W_lap(|r_j - r_i|) of every neighbour-list entry at these positions (nl.index
+  /// order), so that the assembly need not evaluate the kernel again.
+  const std::vector<double>* pair_weights = nullptr;
 };
 
 struct PpeStats {
