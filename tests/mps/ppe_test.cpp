@@ -6,12 +6,14 @@
 #include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
 #include <cmath>
+#include <random>
 
 #include "neighbors/CellList.hpp"
 #include "operators/Operators.hpp"
 #include "pressure/CoarseCorrection.hpp"
 #include "pressure/JacobiCg.hpp"
 #include "pressure/MixedSourcePpe.hpp"
+#include "pressure/SymmetricProduct.hpp"
 
 using namespace overmps;
 
@@ -40,6 +42,9 @@ struct Block {
   }
 };
 }  // namespace
+
+/// Parameter: the coarse cell of the preconditioner in spacings (0: Jacobi alone).
+class PpePreconditioner : public ::testing::TestWithParam<double> {};
 
 TEST(MixedSourcePpe, MatrixIsSymmetricAndDiagonallyDominant) {
   Block b;
@@ -72,7 +77,35 @@ TEST(MixedSourcePpe, MatrixIsSymmetricAndDiagonallyDominant) {
   EXPECT_EQ(core, 4 * 4 * 4);
 }
 
-class PpePreconditioner : public ::testing::TestWithParam<double> {};
+// The stored half of the matrix, mirrored, against a dense assembly of (9) from the pairs.
+TEST_P(PpePreconditioner, MatrixEqualsTheLaplacianOfThePairs) {
+  Block b;
+  std::vector<double> div(b.parts.size(), 0.0);
+  const double rho = 1000, dt = 1e-3, kappa = 4.5e-10;
+  PpeProblem pb{b.parts, b.nl, b.c, dt, rho, b.unknown, div};
+  MixedSourcePpe ppe(0.01, kappa, 1e-10, 1000, GetParam());
+  ppe.assemble(pb);
+  const Eigen::MatrixXd a = Eigen::MatrixXd(ppe.matrix());
+  const auto& rows = ppe.rowParticle();
+  const int m = int(rows.size());
+  std::vector<int> rowOf(b.parts.size(), -1);
+  for (int r = 0; r < m; ++r) rowOf[rows[r]] = r;
+  const double lap = 2.0 * LevelConstants::d / (b.c.lambda * b.c.n0_lap);
+  Eigen::MatrixXd expect = Eigen::MatrixXd::Zero(m, m);
+  for (int r = 0; r < m; ++r) {
+    const std::size_t i = std::size_t(rows[r]);
+    expect(r, r) = rho * kappa / (dt * dt);
+    for (std::size_t j = 0; j < b.parts.size(); ++j) {
+      const double d = (b.parts.pos[j] - b.parts.pos[i]).norm();
+      if (j == i || d >= b.c.w_lap.re) continue;
+      const double w = lap * b.c.w_lap(d);
+      if (rowOf[j] >= 0) expect(r, rowOf[j]) = -w;
+      if (rowOf[j] >= 0 || b.parts.surface[j]) expect(r, r) += w;
+    }
+  }
+  EXPECT_LT((a - expect).cwiseAbs().maxCoeff(), 1e-12 * expect.cwiseAbs().maxCoeff());
+  EXPECT_GT((expect.array() != 0).count(), 20 * m);  // a real neighbourhood per row
+}
 
 TEST_P(PpePreconditioner, SolvesForThePressureOfAKnownSource) {
   // Manufactured solution: choose p*, set the divergence so that (9) holds with gamma = 0
@@ -130,6 +163,26 @@ Eigen::SparseMatrix<double, Eigen::RowMajor, int> gridLaplacian(int m, Id id) {
 Eigen::SparseMatrix<double, Eigen::RowMajor, int> gridLaplacian(int m) {
   return gridLaplacian(m, [m](int i, int j, int k) { return (k * m + j) * m + i; });
 }
+
+/// The diagonal (first) and upper part of a symmetric matrix, in compressed rows.
+struct Upper {
+  std::vector<int> start{0}, column;
+  std::vector<double> value, diag;
+  explicit Upper(const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& full) {
+    for (int i = 0; i < full.rows(); ++i) {
+      column.push_back(i);
+      value.push_back(full.coeff(i, i));
+      diag.push_back(full.coeff(i, i));
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator it(full, i); it; ++it)
+        if (it.index() > i) {
+          column.push_back(int(it.index()));
+          value.push_back(it.value());
+        }
+      start.push_back(int(column.size()));
+    }
+  }
+  CsrView view() const { return {int(diag.size()), start.data(), column.data(), value.data(), diag.data(), true}; }
+};
 }  // namespace
 
 TEST(JacobiCg, MatchesEigensIterationsAndDoesNotDependOnTheThreadCount) {
@@ -150,22 +203,26 @@ TEST(JacobiCg, MatchesEigensIterationsAndDoesNotDependOnTheThreadCount) {
   ref.compute(a);
   const Eigen::VectorXd xr = ref.solveWithGuess(b, x0);
 
-  std::vector<std::vector<double>> xs;
-  for (int threads : {1, 2}) {
-    omp_set_num_threads(threads);
-    std::vector<double> x(x0.data(), x0.data() + n);
-    JacobiCg cg;
-    const auto res = cg.solve(view, b.data(), x.data(), tol, 1000);
-    EXPECT_TRUE(res.converged);
-    EXPECT_EQ(res.iterations, int(ref.iterations()));
-    EXPECT_LE(res.error, tol);
-    const Eigen::VectorXd r = b - a * Eigen::Map<const Eigen::VectorXd>(x.data(), n);
-    EXPECT_LE(r.norm(), 1.01 * tol * b.norm());
-    EXPECT_LT((Eigen::Map<const Eigen::VectorXd>(x.data(), n) - xr).norm(), 1e-6 * xr.norm());
-    xs.push_back(x);
+  // Full storage: Eigen's recurrence exactly; upper storage (the PPE's): the same to round-off.
+  const Upper up(a);
+  for (const CsrView& v : {view, up.view()}) {
+    std::vector<std::vector<double>> xs;
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      std::vector<double> x(x0.data(), x0.data() + n);
+      JacobiCg cg;
+      const auto res = cg.solve(v, b.data(), x.data(), tol, 1000);
+      EXPECT_TRUE(res.converged);
+      EXPECT_NEAR(res.iterations, int(ref.iterations()), v.upper ? 1 : 0);
+      EXPECT_LE(res.error, tol);
+      const Eigen::VectorXd r = b - a * Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+      EXPECT_LE(r.norm(), 1.01 * tol * b.norm());
+      EXPECT_LT((Eigen::Map<const Eigen::VectorXd>(x.data(), n) - xr).norm(), 1e-6 * xr.norm());
+      xs.push_back(x);
+    }
+    omp_set_num_threads(omp_get_num_procs());
+    EXPECT_EQ(xs[0], xs[1]);  // bit for bit
   }
-  omp_set_num_threads(omp_get_num_procs());
-  EXPECT_EQ(xs[0], xs[1]);  // bit for bit
 }
 
 namespace {
@@ -188,9 +245,7 @@ TEST(CoarseCorrection, CoarseMatrixIsTheGalerkinProduct) {
   const int n = int(a.rows()), m = int(start.size()) - 1;
   std::vector<double> diag(n);
   for (int i = 0; i < n; ++i) diag[i] = a.coeff(i, i);
-  CoarseCorrection cc;
-  cc.setup({n, a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr(), diag.data()}, start);
-  ASSERT_EQ(cc.size(), m);
+  const Upper up(a);
   // A_c = P^T A P densely; then e_c = A_c^-1 P^T r must match the dense solve.
   Eigen::MatrixXd p = Eigen::MatrixXd::Zero(n, m);
   for (int c = 0; c < m; ++c)
@@ -199,10 +254,18 @@ TEST(CoarseCorrection, CoarseMatrixIsTheGalerkinProduct) {
   Eigen::VectorXd r(n);
   for (int i = 0; i < n; ++i) r[i] = std::cos(0.3 * i);
   const Eigen::VectorXd ec = ac.ldlt().solve(p.transpose() * r);
-  cc.restrictResidual(r.data());
-  cc.solveCoarse();
-  for (int i = 0; i < n; ++i) EXPECT_NEAR(cc.correction(i), ec[i / 8], 1e-12 * ec.cwiseAbs().maxCoeff()) << i;
-  EXPECT_EQ(cc.nonZeros(), 64 + 2 * 3 * 48);  // the 7-point pattern again, on the 4^3 aggregates
+  // From the full matrix and from its upper part.
+  for (const CsrView view : {CsrView{n, a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr(), diag.data()}, up.view()}) {
+    CoarseCorrection cc;
+    cc.setup(view, start);
+    ASSERT_EQ(cc.size(), m);
+    cc.restrictResidual(r.data());
+    cc.solveCoarse();
+    for (int i = 0; i < n; ++i)
+      EXPECT_NEAR(cc.correction(i), ec[i / 8], 1e-12 * ec.cwiseAbs().maxCoeff()) << i << (view.upper ? " upper" : " full");
+    // The 7-point pattern again, on the 4^3 aggregates (upper: the diagonal and one side).
+    EXPECT_EQ(cc.nonZeros(), view.upper ? 64 + 3 * 48 : 64 + 2 * 3 * 48);
+  }
 }
 
 TEST(CoarseCorrection, TwoLevelCgNeedsFewerIterationsAndKeepsItsBits) {
@@ -234,4 +297,48 @@ TEST(CoarseCorrection, TwoLevelCgNeedsFewerIterationsAndKeepsItsBits) {
   }
   omp_set_num_threads(omp_get_num_procs());
   EXPECT_EQ(xs[0], xs[1]);  // bit for bit
+}
+
+TEST(SymmetricProduct, EqualsTheFullProductForAnyBandAndThreadCount) {
+  // A random symmetric pattern with couplings near the diagonal and far from it (across
+  // blocks), stored twice: full, and as diagonal + upper part.
+  const int n = 3000;
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> near(1, 40), far(0, n - 1);
+  std::uniform_real_distribution<double> u(-1.0, 0.0);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, 50.0);
+    for (int k = 0; k < 6; ++k) {
+      const int j = k < 5 ? std::min(n - 1, i + near(rng)) : far(rng);
+      if (j == i) continue;
+      const double v = u(rng);
+      t.emplace_back(i, j, v);
+      t.emplace_back(j, i, v);
+    }
+  }
+  Eigen::SparseMatrix<double, Eigen::RowMajor, int> full(n, n);
+  full.setFromTriplets(t.begin(), t.end());
+  const Upper stored(full);
+  const CsrView upper = stored.view();
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = std::sin(0.1 * i);
+  const Eigen::VectorXd expect = full * v;
+  std::vector<std::vector<double>> ys;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    SymmetricProduct sp;
+    sp.setup(upper);
+    std::vector<double> y(n, -7.0);  // garbage: scatter must overwrite it
+#pragma omp parallel
+    {
+      sp.scatter(upper, v.data(), y.data());
+#pragma omp for schedule(static)
+      for (int c = 0; c < 10; ++c) sp.gather(y.data(), c * n / 10, (c + 1) * n / 10);
+    }
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(y[i], expect[i], 1e-12 * 60) << i;
+    ys.push_back(y);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(ys[0], ys[1]);  // bit for bit
 }

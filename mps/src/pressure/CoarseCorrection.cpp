@@ -33,14 +33,17 @@ void CoarseCorrection::setup(const CsrView& a, const std::vector<int>& start) {
     ov.clear();
     for (int I = lo; I < hi; ++I) {
       touched.clear();
+      // Upper storage: an entry inside the aggregate stands for a_ij and a_ji; one to a later
+      // aggregate J > I gives the upper entry of A_c (which is stored upper too).
       for (int i = start_[I]; i < start_[I + 1]; ++i)
         for (int k = a.start[i]; k < a.start[i + 1]; ++k) {
-          const int J = of_row_[a.column[k]];
+          const int j = a.column[k];
+          const int J = of_row_[j];
           if (!seen[J]) {
             seen[J] = 1;
             touched.push_back(J);
           }
-          acc[J] += a.value[k];
+          acc[J] += a.upper && J == I && j != i ? 2 * a.value[k] : a.value[k];
         }
       std::sort(touched.begin(), touched.end());
       for (int J : touched) {
@@ -62,7 +65,8 @@ void CoarseCorrection::setup(const CsrView& a, const std::vector<int>& start) {
     std::copy(vals[t].begin(), vals[t].end(), value_.begin() + w);
     w += int(cols[t].size());
   }
-  // Symmetric: the compressed rows are also its compressed columns.
+  // Symmetric: the compressed rows are also its compressed columns; the factorization reads
+  // the lower triangle of those columns, which upper rows provide.
   const Eigen::Map<const Eigen::SparseMatrix<double>> ac(m, m, outer_[m], outer_.data(), inner_.data(),
                                                          value_.data());
   ldlt_.compute(ac);

@@ -17,7 +17,7 @@ namespace overmps {
 /// full column rank.
 class CoarseCorrection {
  public:
-  /// Builds A_c from A and factors it; start has size aggregates + 1.
+  /// Builds A_c from A (full or upper storage) and factors it; start has size aggregates + 1.
   void setup(const CsrView& a, const std::vector<int>& start);
   /// The three parts of z += P A_c^-1 P^T r, for a caller inside an OpenMP parallel region
   /// (the loops are orphaned work-sharing loops; outside a region they run on one thread):

@@ -59,15 +59,22 @@ JacobiCg::Result JacobiCg::solve(const CsrView& a, const double* b, double* x, d
     }
   };
 
+  // Upper storage: y = A v in two passes, the scatter over all rows, then per block the
+  // overflow from earlier blocks (inside the block loops below).
+  if (a.upper) product_.setup(a);
+  auto rowOf = [&](int i, const double* v) { return a.upper ? q[i] : row(i, v); };
+
   // r = b - A x, z = M^-1 r, p = z; |b|^2, |r|^2, r.z.
 #pragma omp parallel
   {
+    if (a.upper) product_.scatter(a, x, q);
 #pragma omp for schedule(static)
     for (int c = 0; c < blocks; ++c) {
       double sb = 0, sr = 0, sz = 0;
+      if (a.upper) product_.gather(q, c * kBlock, end(c));
       for (int i = c * kBlock; i < end(c); ++i) {
         inv[i] = a.diagonal[i] != 0 ? 1.0 / a.diagonal[i] : 1.0;
-        r[i] = b[i] - row(i, x);
+        r[i] = b[i] - rowOf(i, x);
         p[i] = inv[i] * r[i];
         sb += b[i] * b[i];
         sr += r[i] * r[i];
@@ -97,11 +104,13 @@ JacobiCg::Result JacobiCg::solve(const CsrView& a, const double* b, double* x, d
     {
       // Every thread computes the scalars itself from the same block sums: no extra barrier.
       while (it < max_iterations) {
+        if (a.upper) product_.scatter(a, p, q);
 #pragma omp for schedule(static)
         for (int c = 0; c < blocks; ++c) {
           double s = 0;
+          if (a.upper) product_.gather(q, c * kBlock, end(c));
           for (int i = c * kBlock; i < end(c); ++i) {
-            q[i] = row(i, p);
+            q[i] = rowOf(i, p);
             s += p[i] * q[i];
           }
           part_a_[c] = s;

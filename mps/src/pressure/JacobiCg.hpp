@@ -2,6 +2,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "pressure/SymmetricProduct.hpp"
+
 namespace overmps {
 
 class CoarseCorrection;
@@ -13,6 +15,9 @@ struct CsrView {
   const int* column = nullptr;
   const double* value = nullptr;
   const double* diagonal = nullptr;  ///< a_rr, for the preconditioner
+  /// Only the diagonal (first in each row) and the entries right of it are stored; the rest
+  /// is their mirror image (SymmetricProduct).
+  bool upper = false;
 };
 
 /// Conjugate gradients with the Jacobi preconditioner M = diag(A), for A x = b:
@@ -35,6 +40,7 @@ class JacobiCg {
                CoarseCorrection* coarse = nullptr);
 
  private:
+  SymmetricProduct product_;
   std::vector<double> r_, p_, q_, z_, inv_;
   std::vector<double> part_a_, part_b_, part_c_;
 };

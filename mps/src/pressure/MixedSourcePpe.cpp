@@ -76,12 +76,13 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
   const double diagCompress = rho * kappa_ / (dt * dt);
 
   // Straight into compressed rows (no triplets): count each row, then fill it in parallel.
+  // Only the diagonal and the upper part: a_ij = a_ji, and the solve streams the matrix.
   outer_.resize(m + 1);
   outer_[0] = 0;
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < m; ++r) {
     int k = 1;
-    for (auto j : pb.nl.of(row_particle_[r])) k += row_of_[j] >= 0;
+    for (auto j : pb.nl.of(row_particle_[r])) k += row_of_[j] > r;
     outer_[r + 1] = k;
   }
   for (int r = 0; r < m; ++r) outer_[r + 1] += outer_[r];
@@ -107,7 +108,7 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
       if (!inSystem && !parts.surface[j]) continue;  // dummy or dry wall: no contribution
       const double wij = lapCoef * (stored ? stored[k] : pb.c.w_lap((parts.pos[j] - xi).norm()));
       diag += wij;
-      if (inSystem) {
+      if (row_of_[j] > r) {
         inner[w] = row_of_[j];
         val[w++] = -wij;
       }
@@ -126,6 +127,20 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
   }
 }
 
+Eigen::SparseMatrix<double, Eigen::RowMajor, int> MixedSourcePpe::matrix() const {
+  const int m = int(row_particle_.size());
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(2 * value_.size());
+  for (int r = 0; r < m; ++r)
+    for (int k = outer_[r]; k < outer_[r + 1]; ++k) {
+      t.emplace_back(r, inner_[k], value_[k]);
+      if (inner_[k] != r) t.emplace_back(inner_[k], r, value_[k]);
+    }
+  Eigen::SparseMatrix<double, Eigen::RowMajor, int> a(m, m);
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
 PpeStats MixedSourcePpe::solve(const PpeProblem& pb, std::vector<double>& p) {
   PpeStats st;
   auto t0 = std::chrono::steady_clock::now();
@@ -136,7 +151,7 @@ PpeStats MixedSourcePpe::solve(const PpeProblem& pb, std::vector<double>& p) {
   t0 = std::chrono::steady_clock::now();
   x_.resize(st.rows);
   for (int r = 0; r < st.rows; ++r) x_[r] = p[row_particle_[r]];
-  const CsrView a{st.rows, outer_.data(), inner_.data(), value_.data(), diag_.data()};
+  const CsrView a{st.rows, outer_.data(), inner_.data(), value_.data(), diag_.data(), true};
   CoarseCorrection* coarse = nullptr;
   if (!aggregate_start_.empty()) {
     coarse_.setup(a, aggregate_start_);

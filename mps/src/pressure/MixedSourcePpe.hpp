@@ -27,11 +27,9 @@ class MixedSourcePpe : public PressureSolver {
         coarse_cell_(coarse_cell), coarse_size_(coarse_size) {}
   PpeStats solve(const PpeProblem& problem, std::vector<double>& p) override;
 
-  /// The assembled matrix and right-hand side of the last solve (for tests and benchmarks).
-  Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> matrix() const {
-    const int m = int(row_particle_.size());
-    return {m, m, int(value_.size()), outer_.data(), inner_.data(), value_.data()};
-  }
+  /// The assembled matrix, expanded from its stored upper part, and the right-hand side of the
+  /// last solve (for tests and benchmarks).
+  Eigen::SparseMatrix<double, Eigen::RowMajor, int> matrix() const;
   Eigen::Map<const Eigen::VectorXd> rhs() const { return {b_.data(), Eigen::Index(b_.size())}; }
   const std::vector<std::int32_t>& rowParticle() const { return row_particle_; }
 
@@ -49,8 +47,8 @@ class MixedSourcePpe : public PressureSolver {
   std::vector<long> cell_count_;
   std::vector<std::int32_t> sorted_rows_;
   CoarseCorrection coarse_;
-  // The matrix in compressed rows, diagonal first in each row; kept from step to step, so no
-  // allocation once the sizes have settled.
+  // The diagonal and upper part of the matrix in compressed rows, the diagonal first in each
+  // row; kept from step to step, so no allocation once the sizes have settled.
   std::vector<int> outer_, inner_;
   std::vector<double> value_, b_, diag_, x_;
   JacobiCg cg_;
