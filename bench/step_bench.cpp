@@ -107,11 +107,14 @@ static void FullStep(benchmark::State& st) {
   setCounters(st, l);
 }
 
-BENCHMARK(NeighbourSearch)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(PpeAssembly)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+// Wall time throughout (UseRealTime): the rates are then particles per wall second, whatever
+// the thread count (CPU time would count only the main thread's share).
+BENCHMARK(NeighbourSearch)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(PpeAssembly)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(PpeSolve)
     ->ArgsProduct({{10000, 100000, 1000000}, {0, long(Numerics{}.ppe_coarse_cell)}})
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Iterations(2);
-BENCHMARK(FullStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(FullStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

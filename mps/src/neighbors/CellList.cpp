@@ -47,7 +47,9 @@ void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_
   // cut-off sphere reaches (its chord at the row's nearest point): one contiguous run of
   // sorted particles per row. Boundary cells reach to infinity (they hold the particles
   // outside the box); the pruning gaps are reduced by a hair so rounding never drops a pair.
-  auto visit = [&](std::size_t i, Chunk& dst) {
+  // (The running size is a local of the caller: written into the Chunk after every run, it
+  // would bounce between the cores, as neighbouring blocks' Chunks share cache lines.)
+  auto visit = [&](std::size_t i, std::vector<std::int32_t>& data, std::size_t& size) {
     const Vec3& xi = pos[i];
     const int d0 = coord(2, xi[2] - r), d1 = coord(2, xi[2] + r);
     const int b0 = coord(1, xi[1] - r), b1 = coord(1, xi[1] + r);
@@ -63,16 +65,16 @@ void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_
         const auto k0 = cellStart_[linear(coord(0, xi[0] - rx), b, d)];
         const auto k1 = cellStart_[linear(coord(0, xi[0] + rx), b, d) + 1];
         // Branch-free append: the distance test is a coin flip for the branch predictor.
-        if (dst.size + std::size_t(k1 - k0) > dst.data.size())
-          dst.data.resize(std::max(2 * dst.data.size(), dst.size + std::size_t(k1 - k0)));
-        std::int32_t* out = dst.data.data();
-        std::size_t w = dst.size;
+        if (size + std::size_t(k1 - k0) > data.size())
+          data.resize(std::max(2 * data.size(), size + std::size_t(k1 - k0)));
+        std::int32_t* out = data.data();
+        std::size_t w = size;
         for (auto k = k0; k < k1; ++k) {
           const std::int32_t j = sorted_[k];
           out[w] = j;
           w += ((sortedPos_[k] - xi).squaredNorm() < r2) & (std::size_t(j) != i);
         }
-        dst.size = w;
+        size = w;
       }
     }
   };
@@ -85,15 +87,16 @@ void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_
   out.start.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t c = 0; c < blocks; ++c) {
-    auto& dst = chunks_[c];
-    dst.size = 0;
+    auto& data = chunks_[c].data;
+    std::size_t size = 0;
     const std::size_t end = std::min(n, (c + 1) * block);
     for (std::size_t i = c * block; i < end; ++i) {
       if (!need[i]) continue;
-      const std::size_t before = dst.size;
-      visit(i, dst);
-      out.start[i + 1] = std::int64_t(dst.size - before);
+      const std::size_t before = size;
+      visit(i, data, size);
+      out.start[i + 1] = std::int64_t(size - before);
     }
+    chunks_[c].size = size;
   }
   for (std::size_t i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
   out.index.resize(std::size_t(out.start[n]));
