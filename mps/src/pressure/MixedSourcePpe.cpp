@@ -26,45 +26,53 @@ void MixedSourcePpe::numberRows(const PpeProblem& pb) {
     // The coarse system is solved exactly (cost ~ aggregates^2): on large problems the cells
     // grow so that there are about coarse_size_ of them when full.
     const double h = pb.c.l0 * std::max(coarse_cell_, std::cbrt(double(row_particle_.size()) / coarse_size_));
-    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
-    for (auto i : row_particle_)
-      if (pos[i].allFinite()) {
-        lo = lo.cwiseMin(pos[i]);
-        hi = hi.cwiseMax(pos[i]);
-      }
+    const std::size_t m = row_particle_.size();
+    double lx = INFINITY, ly = INFINITY, lz = INFINITY, hx = -INFINITY, hy = -INFINITY, hz = -INFINITY;
+#pragma omp parallel for schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
+    for (std::size_t r = 0; r < m; ++r) {
+      const Vec3& x = pos[row_particle_[r]];
+      if (!x.allFinite()) continue;
+      lx = std::min(lx, x[0]), ly = std::min(ly, x[1]), lz = std::min(lz, x[2]);
+      hx = std::max(hx, x[0]), hy = std::max(hy, x[1]), hz = std::max(hz, x[2]);
+    }
+    const Vec3 lo(lx, ly, lz), hi(hx, hy, hz);
     std::array<long, 3> dims{1, 1, 1};
     for (int a = 0; a < 3; ++a)
       if (hi[a] >= lo[a]) dims[a] = std::min(long((hi[a] - lo[a]) / h) + 1, 1L << 20);
     const long cells = dims[0] * dims[1] * dims[2];
-    auto key = [&](std::int32_t i) {
+    key_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t r = 0; r < m; ++r) {
+      const auto i = row_particle_[r];
       long k[3];
       for (int a = 0; a < 3; ++a) {
         const double v = std::floor((pos[i][a] - lo[a]) / h);
         k[a] = std::isfinite(v) ? std::clamp(long(v), 0L, dims[a] - 1) : 0;
       }
-      return (k[2] * dims[1] + k[1]) * dims[0] + k[0];
-    };
-    const std::size_t m = row_particle_.size();
+      key_[i] = (k[2] * dims[1] + k[1]) * dims[0] + k[0];
+    }
     if (cells <= long(4 * m + 1024)) {
       cell_count_.assign(std::size_t(cells) + 1, 0);
-      for (auto i : row_particle_) ++cell_count_[std::size_t(key(i)) + 1];
+      for (auto i : row_particle_) ++cell_count_[std::size_t(key_[i]) + 1];
       for (long c = 0; c < cells; ++c) cell_count_[c + 1] += cell_count_[c];
       sorted_rows_.resize(m);
-      for (auto i : row_particle_) sorted_rows_[cell_count_[key(i)]++] = i;
+      for (auto i : row_particle_) sorted_rows_[cell_count_[key_[i]]++] = i;
       row_particle_.swap(sorted_rows_);
     } else {  // a far splash stretches the box: sort by key instead
       std::stable_sort(row_particle_.begin(), row_particle_.end(),
-                       [&](std::int32_t x, std::int32_t y) { return key(x) < key(y); });
+                       [&](std::int32_t x, std::int32_t y) { return key_[x] < key_[y]; });
     }
     long last = -1;
     for (std::size_t r = 0; r < m; ++r) {
-      const long k = key(row_particle_[r]);
+      const long k = key_[row_particle_[r]];
       if (k != last) aggregate_start_.push_back(int(r));
       last = k;
     }
     aggregate_start_.push_back(int(m));
   }
-  for (std::size_t r = 0; r < row_particle_.size(); ++r) row_of_[row_particle_[r]] = std::int32_t(r);
+  const long rows = long(row_particle_.size());
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < rows; ++r) row_of_[row_particle_[r]] = std::int32_t(r);
 }
 
 void MixedSourcePpe::assemble(const PpeProblem& pb) {

@@ -44,7 +44,7 @@ class MixedSourcePpe : public PressureSolver {
   int max_iter_;
   double coarse_cell_, coarse_size_;
   std::vector<int> aggregate_start_;
-  std::vector<long> cell_count_;
+  std::vector<long> cell_count_, key_;
   std::vector<std::int32_t> sorted_rows_;
   CoarseCorrection coarse_;
   // The diagonal and upper part of the matrix in compressed rows, the diagonal first in each
