@@ -72,6 +72,7 @@ static void PpeAssembly(benchmark::State& st) {
   const double dt = blockScene(st.range(0)).max_dt;
   PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
   MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 2000);
+  ppe.assemble(pb);  // warm-up: the first call allocates (page faults), steps reuse the memory
   for (auto _ : st) ppe.assemble(pb);
   st.counters["rows"] = double(ppe.matrix().rows());
   setCounters(st, l);
@@ -90,6 +91,10 @@ static void PpeSolve(benchmark::State& st) {
   PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
   MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 5000, double(st.range(1)), Numerics{}.ppe_coarse_size);
   int iterations = 0;
+  {  // warm-up, as in a run: the first solve allocates
+    std::vector<double> pressure(p.size(), 0.0);
+    ppe.solve(pb, pressure);
+  }
   for (auto _ : st) {
     st.PauseTiming();
     std::vector<double> pressure(p.size(), 0.0);  // cold start: the worst case
