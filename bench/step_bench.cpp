@@ -4,7 +4,9 @@
 // with the two-level preconditioner (second argument: coarse cell, 0 = Jacobi). Run:
 //   cmake -S . -B build -DOVERMPS_BENCH=ON && cmake --build build --target overmps_bench
 //   build/bin/overmps_bench --benchmark_counters_tabular=true
+// The 1 against 2 threads ratio of a full step: --benchmark_filter=FullStepThreads.
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 #include <cmath>
 #include <map>
@@ -112,6 +114,20 @@ static void FullStep(benchmark::State& st) {
   setCounters(st, l);
 }
 
+/// Args: particles, OpenMP threads. The same step on 1 and on 2 threads, alternated three
+/// times in one invocation, so that the ratio of the two comes from one period of the machine
+/// (what else runs on a shared machine changes from minute to minute).
+static void FullStepThreads(benchmark::State& st) {
+  Level& l = levelFor(st.range(0));
+  const double dt = blockScene(st.range(0)).max_dt;
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(int(st.range(1)));
+  for (auto _ : st) l.step(dt);
+  omp_set_num_threads(before);
+  st.counters["threads"] = double(st.range(1));
+  setCounters(st, l);
+}
+
 // Wall time throughout (UseRealTime): the rates are then particles per wall second, whatever
 // the thread count (CPU time would count only the main thread's share).
 BENCHMARK(NeighbourSearch)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -122,4 +138,10 @@ BENCHMARK(PpeSolve)
     ->UseRealTime()
     ->Iterations(2);
 BENCHMARK(FullStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(FullStepThreads)
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      for (int round = 0; round < 3; ++round) b->Args({100000, 1})->Args({100000, 2});
+    })
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_MAIN();

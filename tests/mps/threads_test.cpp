@@ -39,3 +39,30 @@ TEST(Threads, OneAndTwoThreadsGiveTheSameBits) {
     EXPECT_GT(moving, 1000u) << "the test needs a flow";
   }
 }
+
+TEST(Threads, OverlapWithBufferBandGivesTheSameBitsOnOneAndTwoThreads) {
+  // hydrostatic-overlap: the fine level's buffer band takes the coarse pressure as Dirichlet
+  // values (PpeProblem::fixed), so its PPE has rows next to prescribed particles that are in no
+  // aggregate; 40 coarse steps with their fine sub-steps.
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    const Scene s = loadScene(std::string(OVERMPS_CASES) + "/hydrostatic-overlap.yaml", {"output.vtk_interval=0"});
+    Simulation sim(s);
+    for (int k = 0; k < 40; ++k) EXPECT_TRUE(sim.step(sim.nextDt()));
+    omp_set_num_threads(omp_get_num_procs());
+    EXPECT_NE(sim.fine(), nullptr);
+    return std::pair{sim.coarse().particles(), sim.fine()->particles()};
+  };
+  const auto a = run(1), b = run(2);
+  for (const auto& [x, y] : {std::pair{&a.first, &b.first}, std::pair{&a.second, &b.second}}) {
+    ASSERT_EQ(x->size(), y->size());
+    for (std::size_t i = 0; i < x->size(); ++i) {
+      ASSERT_EQ(x->pos[i], y->pos[i]) << "particle " << i;
+      ASSERT_EQ(x->vel[i], y->vel[i]) << "particle " << i;
+      ASSERT_EQ(x->p[i], y->p[i]) << "particle " << i;
+    }
+  }
+  std::size_t pressed = 0;
+  for (double p : a.second.p) pressed += p > 100;
+  EXPECT_GT(pressed, 1000u) << "the fine level needs a pressure field";
+}

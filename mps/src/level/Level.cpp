@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "operators/Operators.hpp"
+#include "output/Checkpoint.hpp"
 
 namespace overmps {
 namespace {
@@ -30,8 +31,14 @@ void Level::prepare() {
 }
 
 void Level::rebuildNeighbors() {
-  const std::size_t n = parts_.size();
-  cells_.bin(parts_.pos);
+  list_pos_ = parts_.pos;
+  list_kind_ = parts_.kind;
+  indexNeighbors();
+}
+
+void Level::indexNeighbors() {
+  const std::size_t n = list_pos_.size();
+  cells_.bin(list_pos_);
   // Rows for the fluid and for the wall particles within reach of some fluid particle. Dry
   // walls and all dummies get no row: nothing of theirs enters the step. One build over the
   // walls of cells next to fluid, then the walls that found no fluid are dropped.
@@ -40,12 +47,12 @@ void Level::rebuildNeighbors() {
   fluid.resize(n);
   wall.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    fluid[i] = parts_.kind[i] == Kind::Fluid;
-    wall[i] = parts_.kind[i] == Kind::Wall;
+    fluid[i] = list_kind_[i] == Kind::Fluid;
+    wall[i] = list_kind_[i] == Kind::Wall;
   }
   need_ = fluid;
   cells_.markNearSeeds(fluid, wall, need_);
-  cells_.build(parts_.pos, need_, nl_);
+  cells_.build(list_pos_, need_, nl_);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!wall[i] || !need_[i]) continue;
@@ -59,14 +66,15 @@ void Level::rebuildNeighbors() {
 
 /// The loops below run over these lists rather than over all particles with a test: a static
 /// schedule then gives each thread the same number of rows, wherever the water is.
+/// (After a checkpoint load the particles may outnumber the lists' build, when births came
+/// after it: the rows are those of need_, and the next step lists everything again.)
 void Level::listParticles(bool rows) {
-  const std::size_t n = parts_.size();
   fluidIdx_.clear();
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < parts_.size(); ++i)
     if (parts_.kind[i] == Kind::Fluid) fluidIdx_.push_back(std::int32_t(i));
   if (!rows) return;
   rowIdx_.clear();
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < need_.size(); ++i)
     if (need_[i]) rowIdx_.push_back(std::int32_t(i));
 }
 
@@ -204,10 +212,17 @@ PpeStats Level::solvePressure(double dt) {
     pb.virtual_weight = &vweight_;
     pb.virtual_pressure = &vpressure_;
   }
+  has_fixed_ = hooks_ && hooks_->prescribedPressure(*this, fixed_, vpressure_);
+  if (has_fixed_) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (fixed_[i]) unknown_[i] = 0, parts_.p[i] = vpressure_[i];
+    pb.fixed = &fixed_;
+  }
   PpeStats st = pressure_->solve(pb, parts_.p);
   const bool clamp = num_.clamp_negative_pressure;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (has_fixed_ && fixed_[i]) continue;
     if (!unknown_[i]) parts_.p[i] = 0.0;
     else if (clamp && parts_.p[i] < 0) parts_.p[i] = 0.0;
   }
@@ -236,6 +251,10 @@ void Level::correct(double dt) {
 #pragma omp parallel for schedule(static)
   for (long f = 0; f < nf; ++f) {
     const std::size_t i = std::size_t(fluidIdx_[f]);
+    if (has_fixed_ && fixed_[i]) {  // moved by the hook, not by this level's pressure
+      dv_[i] = Vec3::Zero();
+      continue;
+    }
     Vec3 g;
     const ops::Stored w{pairw_.data() + nl_.start[i]};
     if (withRef && !std::isnan(pself_[i])) {
@@ -268,6 +287,30 @@ double Level::maxFluidSpeed() const {
       m = std::isnan(s) ? INFINITY : std::max(m, s);
     }
   return std::sqrt(m);
+}
+
+void Level::save(CheckpointWriter& w) const {
+  w.tag("LEVL");
+  w.put(c_.l0);
+  parts_.save(w);
+  w.put(steps_);
+  w.put(times_);
+  w.put(list_pos_);
+  w.put(list_kind_);
+}
+
+void Level::load(CheckpointReader& r) {
+  r.tag("LEVL");
+  double l0;
+  r.get(l0);
+  r.require(l0 == c_.l0, "a level of spacing " + std::to_string(l0) + " m, this one has " + std::to_string(c_.l0));
+  parts_.load(r);
+  r.get(steps_);
+  r.get(times_);
+  r.get(list_pos_);
+  r.get(list_kind_);
+  r.require(list_kind_.size() == list_pos_.size(), "neighbour-list positions and kinds of unequal length");
+  indexNeighbors();
 }
 
 }  // namespace overmps

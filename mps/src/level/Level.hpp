@@ -12,6 +12,9 @@
 
 namespace overmps {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 /// Wall-clock seconds spent in each phase of the step, summed over the run.
 struct PhaseTimes {
   double explicit_s = 0, neighbors_s = 0, density_surface_s = 0, ppe_assembly_s = 0,
@@ -63,12 +66,21 @@ class Level {
   /// Rebuilds cell bins and neighbour lists at the current positions (after births/removals).
   void rebuildNeighbors();
 
+  /// The state the next step depends on: the particles, the step count (for the reordering),
+  /// the phase times, and the positions and kinds the neighbour lists were built from (the
+  /// next step's viscous term and a coupling's searches still use those lists), so that
+  /// load() rebuilds the very same lists and a restarted run repeats the continuous one.
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
+
  private:
   void explicitStep(double dt);
   int collide(double dt);
   void densityAndSurface();
   PpeStats solvePressure(double dt);
   void correct(double dt);
+  /// Cell bins, neighbour rows and need_ from list_pos_ and list_kind_.
+  void indexNeighbors();
   /// The fluid (and, with rows, the particles with a row) as index lists.
   void listParticles(bool rows);
 
@@ -81,8 +93,13 @@ class Level {
   std::unique_ptr<PressureSolver> pressure_;
   std::unique_ptr<SurfaceDetector> surface_;
   StepHooks* hooks_ = nullptr;
-  std::vector<std::uint8_t> need_, unknown_, fluid_, wall_;
-  Particles spare_;  // scratch for the reordering by cell
+  std::vector<Vec3> list_pos_;  // positions and kinds at the last neighbour build
+  std::vector<Kind> list_kind_;
+  std::vector<std::uint8_t> need_, unknown_, fixed_, fluid_, wall_;
+  bool has_fixed_ = false;
+  // Scratch kept from step to step (no allocation per step); every one is rewritten before it
+  // is read in a step, so none of it is part of a checkpoint.
+  Particles spare_;  // the reordering by cell
   std::vector<std::int32_t> fluidIdx_, rowIdx_;  // the fluid; the particles with a row
   std::vector<double> div_, vweight_, vpressure_, pself_;
   std::vector<double> pairw_;  // W(|r_j - r_i|) per neighbour-list entry, at this step's r*

@@ -108,20 +108,24 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
     int w = outer_[r];
     const int diagAt = w++;
     double diag = diagCompress;
+    double rhsFixed = 0;
     const auto nbrs = pb.nl.of(i);
     const double* stored = pw ? pw + pb.nl.start[i] : nullptr;
     for (std::size_t k = 0; k < nbrs.size(); ++k) {
       const auto j = nbrs[k];
       const bool inSystem = row_of_[j] >= 0;
-      if (!inSystem && !parts.surface[j]) continue;  // dummy or dry wall: no contribution
+      const bool prescribed = !inSystem && pb.fixed && (*pb.fixed)[j];
+      if (!inSystem && !prescribed && !parts.surface[j]) continue;  // dummy or dry wall
       const double wij = lapCoef * (stored ? stored[k] : pb.c.w_lap((parts.pos[j] - xi).norm()));
       diag += wij;
       if (row_of_[j] > r) {
         inner[w] = row_of_[j];
         val[w++] = -wij;
+      } else if (prescribed) {
+        rhsFixed += wij * parts.p[j];
       }
     }
-    double rhs = -(1.0 - gamma_) * rho / dt * pb.divergence[i] +
+    double rhs = rhsFixed - (1.0 - gamma_) * rho / dt * pb.divergence[i] +
                  gamma_ * rho / (dt * dt) * (parts.n[i] - pb.c.n0) / pb.c.n0;
     if (pb.virtual_weight) {
       const double vw = lapCoef * (*pb.virtual_weight)[i];

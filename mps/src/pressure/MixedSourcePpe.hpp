@@ -11,7 +11,9 @@ namespace overmps {
 /// the Laplacian (7) and a quasi-compressibility term (Ikeda et al. 2001):
 ///   2d/(lambda n0) sum_j (p_j - p_i) W_ij - rho kappa / dt^2 p_i
 ///       = (1 - gamma) rho/dt <div u*>_i - gamma rho/dt^2 (n*_i - n0)/n0.
-/// Free-surface neighbours enter with p_j = 0; dummy and dry wall neighbours do not enter.
+/// Free-surface neighbours enter with p_j = 0, prescribed ones (PpeProblem::fixed) with their
+/// given p_j; dummy and dry wall neighbours do not enter. A prescribed particle is not an
+/// unknown (the caller clears its `unknown`), so it has no row and is in no aggregate.
 /// Solved as the symmetric positive definite system -A p = -b by conjugate gradients
 /// (JacobiCg), warm-started from the previous pressures, preconditioned by Jacobi plus a
 /// coarse correction over aggregates of the unknowns (CoarseCorrection): at 0.02 m on the

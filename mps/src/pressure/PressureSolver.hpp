@@ -24,6 +24,9 @@ struct PpeProblem {
   /// Optional: W_lap(|r_j - r_i|) of every neighbour-list entry at these positions (nl.index
   /// order), so that the assembly need not evaluate the kernel again.
   const std::vector<double>* pair_weights = nullptr;
+  /// Optional: particles with a prescribed pressure parts.p[j] (not unknowns), which enter
+  /// their neighbours' rows as Dirichlet values, as free-surface neighbours do with p = 0.
+  const std::vector<std::uint8_t>* fixed = nullptr;
 };
 
 struct PpeStats {

@@ -1,184 +1,37 @@
 #include "scene/SceneLoader.hpp"
 
 #include <yaml-cpp/yaml.h>
+#if __has_include(<yaml-cpp/depthguard.h>)
+#include <yaml-cpp/depthguard.h>  // yaml-cpp >= 0.7: a nesting limit instead of a stack overflow
+#define OVERMPS_YAML_DEPTH_GUARD 1
+#endif
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
+
+#include "core/MachineMemory.hpp"
+#include "scene/Footprint.hpp"
+#include "scene/SceneOverride.hpp"
+#include "scene/SceneReader.hpp"
+#include "scene/YamlQuotes.hpp"
 
 namespace overmps {
 namespace {
 
-/// Edit distance, for "did you mean" suggestions on misspelt keys.
-int editDistance(const std::string& a, const std::string& b) {
-  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = int(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = int(i);
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
+std::string fmt(double v, const char* f = "%.4g") {
+  char b[32];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
 }
 
-/// Walks the YAML tree with the key path and the file name at hand, so that every error can
-/// name file, line and key.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
-                         const std::string& msg) const {
-    int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw SceneError(line > 0 ? file_ : file_ + " (or a --set override)", line, key, msg);
-  }
-
-  /// Rejects keys of `map` that are not in `allowed`, suggesting the nearest allowed one.
-  void checkKeys(const YAML::Node& map, const std::string& path,
-                 const std::vector<std::string>& allowed) const {
-    if (!map.IsMap()) fail(map, path, "expected a mapping");
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const auto key = it->first.as<std::string>();
-      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string best;
-      int bestD = 3;
-      for (const auto& a : allowed) {
-        int d = editDistance(key, a);
-        if (d < bestD) bestD = d, best = a;
-      }
-      std::string msg = "unknown key";
-      if (!best.empty()) msg += " (did you mean '" + best + "'?)";
-      else {
-        msg += "; allowed here:";
-        for (const auto& a : allowed) msg += " " + a;
-      }
-      throw SceneError(file_, it->first.Mark().line + 1, join(path, key), msg);
-    }
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-
-  double number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a number");
-    double v;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(v)) fail(n, key, "must be finite, got '" + n.Scalar() + "'");
-    return v;
-  }
-  double positive(const YAML::Node& n, const std::string& key) const {
-    double v = number(n, key);
-    if (!(v > 0)) fail(n, key, "must be positive, got " + n.Scalar());
-    return v;
-  }
-  double nonNegative(const YAML::Node& n, const std::string& key) const {
-    double v = number(n, key);
-    if (v < 0) fail(n, key, "must not be negative, got " + n.Scalar());
-    return v;
-  }
-  int integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
-    if (!n.IsScalar()) fail(n, key, "expected an integer");
-    int v;
-    try {
-      v = n.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected an integer, got '" + n.Scalar() + "'");
-    }
-    if (v < lo || v > hi)
-      fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return v;
-  }
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected true or false");
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected true or false, got '" + n.Scalar() + "'");
-    }
-  }
-  std::string string(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a string");
-    return n.Scalar();
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& key, size_t count) const {
-    if (!n.IsSequence() || n.size() != count)
-      fail(n, key, "expected a list of " + std::to_string(count) + " numbers");
-    std::vector<double> v;
-    for (size_t i = 0; i < count; ++i) v.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
-    return v;
-  }
-  Vec3 vec3(const YAML::Node& n, const std::string& key) const {
-    auto v = numbers(n, key, 3);
-    return {v[0], v[1], v[2]};
-  }
-  Box box(const YAML::Node& n, const std::string& key) const {
-    checkKeys(n, key, {"min", "max"});
-    require(n, key, "min");
-    require(n, key, "max");
-    Box b{vec3(n["min"], key + ".min"), vec3(n["max"], key + ".max")};
-    for (int a = 0; a < 3; ++a)
-      if (!(b.max[a] > b.min[a])) fail(n, key, "max must exceed min on every axis");
-    return b;
-  }
-  void require(const YAML::Node& map, const std::string& path, const std::string& key) const {
-    if (!map[key]) fail(map, join(path, key), "missing required key");
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
-
-/// Applies one `key.path=value` override to the tree; value is parsed as YAML.
-void applyOverride(YAML::Node root, const std::string& spec) {
-  auto eq = spec.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw SceneError("--set", 0, spec, "expected key.path=value");
-  const std::string path = spec.substr(0, eq);
-  YAML::Node value;
-  try {
-    value = YAML::Load(spec.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    throw SceneError("--set", 0, path, "value is not valid YAML: " + e.msg);
-  }
-  std::vector<std::string> parts;
-  std::stringstream ss(path);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-  YAML::Node node = root;
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    const auto& p = parts[i];
-    if (node.IsSequence()) {
-      size_t idx;
-      try {
-        idx = std::stoul(p);
-      } catch (...) {
-        throw SceneError("--set", 0, path, "'" + p + "' indexes a list: use a number");
-      }
-      if (idx >= node.size()) throw SceneError("--set", 0, path, "index out of range");
-      node.reset(node[idx]);
-    } else {
-      if (!node[p]) node[p] = YAML::Node(YAML::NodeType::Map);
-      node.reset(node[p]);
-    }
-  }
-  if (node.IsSequence()) {
-    size_t idx = std::stoul(parts.back());
-    if (idx >= node.size()) throw SceneError("--set", 0, path, "index out of range");
-    node[idx] = value;
-  } else {
-    node[parts.back()] = value;
-  }
-}
-
-void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
+void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
   const std::string k = "numerics";
   r.checkKeys(n, k,
               {"re_number_density", "re_laplacian", "gamma", "surface_threshold",
@@ -189,18 +42,23 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   auto get = [&](const char* key, double& v, auto check) {
     if (n[key]) v = (r.*check)(n[key], k + "." + key);
   };
-  get("re_number_density", num.re_number_density, &Reader::positive);
-  get("re_laplacian", num.re_laplacian, &Reader::positive);
-  get("gamma", num.gamma, &Reader::nonNegative);
-  get("surface_threshold", num.surface_threshold, &Reader::positive);
-  get("surface_density_ratio", num.surface_density_ratio, &Reader::nonNegative);
-  get("ppe_tolerance", num.ppe_tolerance, &Reader::positive);
-  get("ppe_coarse_cell", num.ppe_coarse_cell, &Reader::nonNegative);
-  get("compressibility", num.compressibility, &Reader::nonNegative);
-  get("collision_distance", num.collision_distance, &Reader::nonNegative);
-  get("restitution", num.restitution, &Reader::nonNegative);
-  get("max_speed", num.max_speed, &Reader::positive);
-  get("probe_radius", num.probe_radius, &Reader::positive);
+  // Radii in spacings: below 1 a kernel holds no neighbour; the cap keeps the lattice sums and
+  // cell ranges bounded (8 spacings already means about 2100 neighbours).
+  auto radius = [&](const char* key, double& v) {
+    if (n[key]) v = r.inRange(n[key], k + "." + key, 1.0, 8.0);
+  };
+  radius("re_number_density", num.re_number_density);
+  radius("re_laplacian", num.re_laplacian);
+  get("gamma", num.gamma, &SceneReader::nonNegative);
+  get("surface_threshold", num.surface_threshold, &SceneReader::positive);
+  get("surface_density_ratio", num.surface_density_ratio, &SceneReader::nonNegative);
+  get("ppe_tolerance", num.ppe_tolerance, &SceneReader::positive);
+  get("ppe_coarse_cell", num.ppe_coarse_cell, &SceneReader::nonNegative);
+  get("compressibility", num.compressibility, &SceneReader::nonNegative);
+  get("collision_distance", num.collision_distance, &SceneReader::nonNegative);
+  get("restitution", num.restitution, &SceneReader::nonNegative);
+  get("max_speed", num.max_speed, &SceneReader::positive);
+  if (n["probe_radius"]) num.probe_radius = r.inRange(n["probe_radius"], k + ".probe_radius", 0.5, 8.0);
   if (n["ppe_max_iterations"])
     num.ppe_max_iterations = r.integer(n["ppe_max_iterations"], k + ".ppe_max_iterations", 1, 1000000);
   if (n["wall_layers"]) num.wall_layers = r.integer(n["wall_layers"], k + ".wall_layers", 2, 8);
@@ -217,8 +75,6 @@ void readNumerics(const Reader& r, const YAML::Node& n, Numerics& num) {
   if (num.gamma > 1) r.fail(n["gamma"], k + ".gamma", "must lie in [0, 1]");
   if (num.ppe_coarse_cell > 0 && num.ppe_coarse_cell < 1)
     r.fail(n["ppe_coarse_cell"], k + ".ppe_coarse_cell", "must be 0 (Jacobi alone) or at least 1 spacing");
-  if (num.re_number_density < 1.0 || num.re_laplacian < 1.0)
-    r.fail(n, k, "kernel radii below 1 spacing have no neighbours");
 }
 
 bool insideAnyObstacle(const Scene& s, const Vec3& p) {
@@ -226,8 +82,35 @@ bool insideAnyObstacle(const Scene& s, const Vec3& p) {
                      [&](const Box& b) { return b.containsOpen(p); });
 }
 
+
+/// Refuses a scene whose particles would not fit: the estimate (scene/Footprint.hpp) against
+/// the machine's memory, and the particle count against the 32-bit particle indices. Blames the
+/// spacing of the level that needs the most.
+void checkFits(const SceneReader& r, const YAML::Node& root, const Scene& s) {
+  const Footprint coarse = estimateFootprint(s, s.spacing, std::nullopt);
+  Footprint fine;
+  if (s.overlap) fine = estimateFootprint(s, s.overlap->spacing, s.overlap->region);
+  const bool fineWorst = fine.bytes > coarse.bytes;
+  const Footprint& worst = fineWorst ? fine : coarse;
+  const std::string key = fineWorst ? "overlap.spacing" : "resolution.spacing";
+  const YAML::Node node = fineWorst ? root["overlap"]["spacing"] : root["resolution"]["spacing"];
+  const std::string what = "the " + std::string(fineWorst ? "fine" : "coarse") + " level needs about " +
+                           fmt(worst.particles(), "%.3g") + " particles (" + fmt(worst.fluid, "%.3g") +
+                           " fluid, " + fmt(worst.wall + worst.dummy, "%.3g") + " wall and dummy)";
+  const double bytes = coarse.bytes + fine.bytes, have = machineMemoryBytes();
+  if (bytes > have)
+    r.fail(node, key,
+           what + " at about " + fmt(worst.bytesPerParticle(), "%.0f") + " bytes each: " +
+               fmt(bytes / 1e9, "%.3g") + " GB in all, more than the " + fmt(have / 1e9, "%.3g") +
+               " GB of memory of this machine");
+  constexpr double kMaxIndex = std::numeric_limits<std::int32_t>::max();
+  if (worst.particles() > kMaxIndex || worst.lattice_points > kMaxIndex)
+    r.fail(node, key, what + " on a lattice of " + fmt(worst.lattice_points, "%.3g") +
+                          " points, beyond the 2^31 - 1 that 32-bit particle indices address");
+}
+
 /// Checks the relations between keys: blocks inside the tank, probes in the water's reach.
-void validate(const Reader& r, const YAML::Node& root, Scene& s) {
+void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
   const auto& t = s.tank;
   for (size_t i = 0; i < s.obstacles.size(); ++i) {
     const auto& o = s.obstacles[i];
@@ -265,12 +148,6 @@ void validate(const Reader& r, const YAML::Node& root, Scene& s) {
     if (h.x < t.min.x() || h.x > t.max.x() || h.y < t.min.y() || h.y > t.max.y())
       r.fail(hp[h.name], key, "probe lies outside the tank");
   }
-  // Memory guard: about 200 bytes per particle including neighbour lists.
-  const double cells = (t.size() / s.spacing).array().ceil().prod();
-  if (cells > 2.0e8)
-    r.fail(root["resolution"]["spacing"], "resolution.spacing",
-           "the tank would hold about " + std::to_string(long(cells)) +
-               " particles, beyond this solver's limit of 2e8");
   if (s.overlap) {
     const auto& o = *s.overlap;
     const auto& on = root["overlap"];
@@ -278,16 +155,29 @@ void validate(const Reader& r, const YAML::Node& root, Scene& s) {
       r.fail(on["spacing"], "overlap.spacing", "must be finer than resolution.spacing");
     if (!(t.contains(o.region.min) && t.contains(o.region.max)))
       r.fail(on["region"], "overlap.region", "region lies outside the tank");
-    if ((o.region.size().array() < 4 * s.spacing).any())
-      r.fail(on["region"], "overlap.region", "region is smaller than four coarse spacings across");
+    // Imaginary cells line the region band_layers deep from each truncated face: a narrower
+    // region would be all band and no interior.
+    const int fineCells = 2 * o.band_layers + 2;
+    for (int a = 0; a < 3; ++a) {
+      const std::string axis(1, "xyz"[a]);
+      const double w = o.region.size()[a];
+      if (w < 4 * s.spacing)
+        r.fail(on["region"], "overlap.region",
+               "region is smaller than four coarse spacings across (" + fmt(w) + " m along " + axis + ")");
+      if (w < fineCells * o.spacing)
+        r.fail(on["region"], "overlap.region",
+               "region is smaller than 2 band_layers + 2 = " + std::to_string(fineCells) +
+                   " fine spacings across (" + fmt(w) + " m along " + axis + ")");
+    }
   }
+  checkFits(r, root, s);
 }
 
 Scene parse(YAML::Node root, const std::string& file, const std::vector<std::string>& overrides) {
-  Reader r(file);
+  SceneReader r(file);
   if (!root.IsDefined() || root.IsNull()) throw SceneError(file, 0, "", "the scene is empty");
   if (!root.IsMap()) r.fail(root, "", "a scene is a mapping of keys");
-  for (const auto& o : overrides) applyOverride(root, o);
+  for (const auto& o : overrides) r.overridden(applyOverride(root, o, file), o);
 
   r.checkKeys(root, "",
               {"name", "physics", "geometry", "fluid", "resolution", "time", "probes", "output",
@@ -346,12 +236,14 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
     std::set<std::string> names;
     auto unique = [&](const YAML::Node& key, const std::string& name, const std::string& path) {
       if (name == "time") r.fail(key, path, "'time' is reserved for the first column of probes.csv");
+      if (name.empty() || name.find_first_of(",\"") != std::string::npos)
+        r.fail(key, path, "a probe name is a column of probes.csv: not empty, no comma or quote");
       if (!names.insert(name).second) r.fail(key, path, "probe name used twice");
     };
     if (const auto& p = pr["pressure"]) {
       if (!p.IsMap()) r.fail(p, "probes.pressure", "expected a mapping of name: [x, y, z]");
       for (auto it = p.begin(); it != p.end(); ++it) {
-        auto name = it->first.as<std::string>();
+        auto name = r.string(it->first, "probes.pressure");
         unique(it->first, name, "probes.pressure." + name);
         s.pressure_probes.push_back({name, r.vec3(it->second, "probes.pressure." + name)});
       }
@@ -359,7 +251,7 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
     if (const auto& h = pr["height"]) {
       if (!h.IsMap()) r.fail(h, "probes.height", "expected a mapping of name: [x, y]");
       for (auto it = h.begin(); it != h.end(); ++it) {
-        auto name = it->first.as<std::string>();
+        auto name = r.string(it->first, "probes.height");
         unique(it->first, name, "probes.height." + name);
         auto v = r.numbers(it->second, "probes.height." + name, 2);
         s.height_probes.push_back({name, v[0], v[1]});
@@ -368,20 +260,32 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   }
 
   if (const auto& out = root["output"]) {
-    r.checkKeys(out, "output", {"vtk_interval"});
+    r.checkKeys(out, "output", {"vtk_interval", "checkpoint_steps", "checkpoint_wall_s"});
     if (out["vtk_interval"]) s.vtk_interval = r.nonNegative(out["vtk_interval"], "output.vtk_interval");
+    if (out["checkpoint_steps"])
+      s.checkpoint_steps = r.integer(out["checkpoint_steps"], "output.checkpoint_steps", 0, 1000000000);
+    if (out["checkpoint_wall_s"])
+      s.checkpoint_wall_s = r.nonNegative(out["checkpoint_wall_s"], "output.checkpoint_wall_s");
+    constexpr double kMaxFrames = 1e5;
+    if (s.vtk_interval > 0 && s.end_time / s.vtk_interval > kMaxFrames)
+      r.fail(out["vtk_interval"], "output.vtk_interval",
+             "would write " + fmt(s.end_time / s.vtk_interval, "%.3g") + " VTK frames up to time.end, more than " +
+                 fmt(kMaxFrames, "%.0f"));
   }
   if (const auto& num = root["numerics"]) readNumerics(r, num, s.numerics);
 
   if (const auto& ov = root["overlap"]) {
-    r.checkKeys(ov, "overlap", {"spacing", "region", "band_layers", "chi0", "gradient", "birth_clearance", "virtual_neighbour", "hydrostatic_sampling"});
+    r.checkKeys(ov, "overlap", {"spacing", "region", "band_layers", "chi0", "gradient", "birth_clearance", "virtual_neighbour", "hydrostatic_sampling", "band", "max_dt"});
     r.require(ov, "overlap", "spacing");
     r.require(ov, "overlap", "region");
     Overlap o;
     o.spacing = r.positive(ov["spacing"], "overlap.spacing");
     o.region = r.box(ov["region"], "overlap.region");
     if (ov["band_layers"]) o.band_layers = r.integer(ov["band_layers"], "overlap.band_layers", 1, 10);
-    if (ov["chi0"]) o.chi0 = r.positive(ov["chi0"], "overlap.chi0");
+    if (ov["chi0"]) {
+      o.chi0 = r.number(ov["chi0"], "overlap.chi0");
+      if (!(o.chi0 > 0 && o.chi0 < 1)) r.fail(ov["chi0"], "overlap.chi0", "a covered fraction: must lie in (0, 1)");
+    }
     if (ov["hydrostatic_sampling"])
       o.hydrostatic_sampling = r.boolean(ov["hydrostatic_sampling"], "overlap.hydrostatic_sampling");
     if (ov["virtual_neighbour"]) {
@@ -389,6 +293,12 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
       if (o.virtual_neighbour != "cell" && o.virtual_neighbour != "centroid")
         r.fail(ov["virtual_neighbour"], "overlap.virtual_neighbour", "must be 'cell' or 'centroid'");
     }
+    if (ov["band"]) {
+      o.band = r.string(ov["band"], "overlap.band");
+      if (o.band != "buffer" && o.band != "paper")
+        r.fail(ov["band"], "overlap.band", "must be 'buffer' or 'paper'");
+    }
+    if (ov["max_dt"]) o.max_dt = r.nonNegative(ov["max_dt"], "overlap.max_dt");
     if (ov["birth_clearance"]) o.birth_clearance = r.nonNegative(ov["birth_clearance"], "overlap.birth_clearance");
     if (ov["gradient"]) {
       o.gradient = r.string(ov["gradient"], "overlap.gradient");
@@ -408,9 +318,16 @@ Scene loadSceneFromString(const std::string& yaml, const std::string& file,
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
+#ifdef OVERMPS_YAML_DEPTH_GUARD
+  } catch (const YAML::DeepRecursion& e) {
+    throw SceneError(file, e.mark.line + 1, "",
+                     "YAML syntax error: nested more than " + std::to_string(e.depth() - 1) + " levels deep");
+#endif
+  } catch (const YAML::Exception& e) {
     throw SceneError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }
+  if (const int line = unclosedQuoteLine(yaml, root))
+    throw SceneError(file, line, "", "YAML syntax error: a quoted string is never closed");
   try {
     return parse(root, file, overrides);
   } catch (const YAML::Exception& e) {
@@ -419,6 +336,8 @@ Scene loadSceneFromString(const std::string& yaml, const std::string& file,
 }
 
 Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 0, "", "is a directory, not a scene file");
   std::ifstream in(path);
   if (!in) throw SceneError(path, 0, "", "cannot read the scene file");
   std::stringstream ss;
