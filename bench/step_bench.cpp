@@ -1,9 +1,12 @@
 // Cost of the parts of a step against particle count (issue 6): neighbour search, PPE
 // assembly, one PPE solve, one full step, for a still-water block of about N fluid particles
-// in its tank (walls and dummies included in the level). Run:
+// in its tank (walls and dummies included in the level); the PPE solve with Jacobi alone and
+// with the two-level preconditioner (second argument: coarse cell, 0 = Jacobi). Run:
 //   cmake -S . -B build -DOVERMPS_BENCH=ON && cmake --build build --target overmps_bench
 //   build/bin/overmps_bench --benchmark_counters_tabular=true
+// The 1 against 2 threads ratio of a full step: --benchmark_filter=FullStepThreads.
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 #include <cmath>
 #include <map>
@@ -71,11 +74,13 @@ static void PpeAssembly(benchmark::State& st) {
   const double dt = blockScene(st.range(0)).max_dt;
   PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
   MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 2000);
+  ppe.assemble(pb);  // warm-up: the first call allocates (page faults), steps reuse the memory
   for (auto _ : st) ppe.assemble(pb);
   st.counters["rows"] = double(ppe.matrix().rows());
   setCounters(st, l);
 }
 
+/// Args: particles, coarse cell of the preconditioner in spacings (0: Jacobi alone).
 static void PpeSolve(benchmark::State& st) {
   Level& l = levelFor(st.range(0));
   const auto& p = l.particles();
@@ -86,8 +91,12 @@ static void PpeSolve(benchmark::State& st) {
     if (p.kind[i] == Kind::Fluid && p.pos[i].z() < l.spacing()) div[i] = -9.8 * 1e-3 / l.spacing();
   const double dt = blockScene(st.range(0)).max_dt;
   PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
-  MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 5000);
+  MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 5000, double(st.range(1)), Numerics{}.ppe_coarse_size);
   int iterations = 0;
+  {  // warm-up, as in a run: the first solve allocates
+    std::vector<double> pressure(p.size(), 0.0);
+    ppe.solve(pb, pressure);
+  }
   for (auto _ : st) {
     st.PauseTiming();
     std::vector<double> pressure(p.size(), 0.0);  // cold start: the worst case
@@ -105,8 +114,34 @@ static void FullStep(benchmark::State& st) {
   setCounters(st, l);
 }
 
-BENCHMARK(NeighbourSearch)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(PpeAssembly)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(PpeSolve)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(FullStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+/// Args: particles, OpenMP threads. The same step on 1 and on 2 threads, alternated three
+/// times in one invocation, so that the ratio of the two comes from one period of the machine
+/// (what else runs on a shared machine changes from minute to minute).
+static void FullStepThreads(benchmark::State& st) {
+  Level& l = levelFor(st.range(0));
+  const double dt = blockScene(st.range(0)).max_dt;
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(int(st.range(1)));
+  for (auto _ : st) l.step(dt);
+  omp_set_num_threads(before);
+  st.counters["threads"] = double(st.range(1));
+  setCounters(st, l);
+}
+
+// Wall time throughout (UseRealTime): the rates are then particles per wall second, whatever
+// the thread count (CPU time would count only the main thread's share).
+BENCHMARK(NeighbourSearch)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(PpeAssembly)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(PpeSolve)
+    ->ArgsProduct({{10000, 100000, 1000000}, {0, long(Numerics{}.ppe_coarse_cell)}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
+BENCHMARK(FullStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(FullStepThreads)
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      for (int round = 0; round < 3; ++round) b->Args({100000, 1})->Args({100000, 2});
+    })
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_MAIN();

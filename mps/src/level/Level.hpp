@@ -81,6 +81,8 @@ class Level {
   void correct(double dt);
   /// Cell bins, neighbour rows and need_ from list_pos_ and list_kind_.
   void indexNeighbors();
+  /// The fluid (and, with rows, the particles with a row) as index lists.
+  void listParticles(bool rows);
 
   Particles parts_;
   LevelConstants c_;
@@ -93,9 +95,14 @@ class Level {
   StepHooks* hooks_ = nullptr;
   std::vector<Vec3> list_pos_;  // positions and kinds at the last neighbour build
   std::vector<Kind> list_kind_;
-  std::vector<std::uint8_t> need_, unknown_, fixed_;
+  std::vector<std::uint8_t> need_, unknown_, fixed_, fluid_, wall_;
   bool has_fixed_ = false;
+  // Scratch kept from step to step (no allocation per step); every one is rewritten before it
+  // is read in a step, so none of it is part of a checkpoint.
+  Particles spare_;  // the reordering by cell
+  std::vector<std::int32_t> fluidIdx_, rowIdx_;  // the fluid; the particles with a row
   std::vector<double> div_, vweight_, vpressure_, pself_;
+  std::vector<double> pairw_;  // W(|r_j - r_i|) per neighbour-list entry, at this step's r*
   std::vector<Vec3> dv_, gextra_;
   long steps_ = 0;
   PhaseTimes times_;

@@ -74,7 +74,7 @@ Footprint estimateFootprint(const Scene& s, double h, const std::optional<Box>& 
   }
   f.fluid = std::max(0.0, f.fluid);
   const double m = neighboursWithin(std::max(num.re_number_density, num.re_laplacian));
-  f.bytes = 5 * f.lattice_points + 310 * f.particles() + (f.fluid + f.wall) * (100 + 16 * m);
+  f.bytes = 5 * f.lattice_points + 310 * f.particles() + (f.fluid + f.wall) * (490 + 22 * m);
   if (region) f.bytes += 113 * count(*region);
   return f;
 }

@@ -37,7 +37,8 @@ void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
               {"re_number_density", "re_laplacian", "gamma", "surface_threshold",
                "surface_density_ratio", "ppe_tolerance", "ppe_max_iterations", "compressibility",
                "collision_distance", "restitution", "wall_layers", "clamp_negative_pressure",
-               "max_speed", "max_lost_fraction", "probe_radius", "sort_interval", "gradient"});
+               "max_speed", "max_lost_fraction", "probe_radius", "sort_interval", "gradient", "ppe_coarse_cell",
+               "ppe_coarse_size"});
   auto get = [&](const char* key, double& v, auto check) {
     if (n[key]) v = (r.*check)(n[key], k + "." + key);
   };
@@ -52,6 +53,7 @@ void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
   get("surface_threshold", num.surface_threshold, &SceneReader::positive);
   get("surface_density_ratio", num.surface_density_ratio, &SceneReader::nonNegative);
   get("ppe_tolerance", num.ppe_tolerance, &SceneReader::positive);
+  get("ppe_coarse_cell", num.ppe_coarse_cell, &SceneReader::nonNegative);
   get("compressibility", num.compressibility, &SceneReader::nonNegative);
   get("collision_distance", num.collision_distance, &SceneReader::nonNegative);
   get("restitution", num.restitution, &SceneReader::nonNegative);
@@ -61,6 +63,8 @@ void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
   if (n["ppe_max_iterations"])
     num.ppe_max_iterations = r.integer(n["ppe_max_iterations"], k + ".ppe_max_iterations", 1, 1000000);
   if (n["wall_layers"]) num.wall_layers = r.integer(n["wall_layers"], k + ".wall_layers", 2, 8);
+  if (n["ppe_coarse_size"])
+    num.ppe_coarse_size = r.integer(n["ppe_coarse_size"], k + ".ppe_coarse_size", 1, 1000000);
   if (n["sort_interval"]) num.sort_interval = r.integer(n["sort_interval"], k + ".sort_interval", 0, 1000000);
   if (n["clamp_negative_pressure"])
     num.clamp_negative_pressure = r.boolean(n["clamp_negative_pressure"], k + ".clamp_negative_pressure");
@@ -71,6 +75,8 @@ void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
   }
   if (num.gamma > 1) r.fail(n["gamma"], k + ".gamma", "must lie in [0, 1]");
   if (num.max_lost_fraction > 1) r.fail(n["max_lost_fraction"], k + ".max_lost_fraction", "must lie in [0, 1]");
+  if (num.ppe_coarse_cell > 0 && num.ppe_coarse_cell < 1)
+    r.fail(n["ppe_coarse_cell"], k + ".ppe_coarse_cell", "must be 0 (Jacobi alone) or at least 1 spacing");
 }
 
 bool insideAnyObstacle(const Scene& s, const Vec3& p) {

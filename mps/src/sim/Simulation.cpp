@@ -88,10 +88,10 @@ double Simulation::nextDt() const {
 }
 
 bool Simulation::step(double dt) {
-  const Particles backup = coarse_->particles();
-  Particles fineBackup;
+  // Copied into buffers kept from step to step: no allocation (and no fresh pages) per step.
+  backup_ = coarse_->particles();
   if (fine_) {
-    fineBackup = fine_->particles();
+    fine_backup_ = fine_->particles();
     coupling_->keepStart();  // the values sampled at the end of the last step are the start's
   }
   const auto st = coarse_->step(dt);
@@ -110,10 +110,10 @@ bool Simulation::step(double dt) {
       scene_.numerics.max_lost_fraction * double(initial_fluid_))
     ok = false, divergence_ = "through_walls";
   if (!ok) {
-    coarse_->particles() = backup;
+    coarse_->particles() = backup_;
     coarse_->rebuildNeighbors();
     if (fine_) {
-      fine_->particles() = fineBackup;
+      fine_->particles() = fine_backup_;
       fine_->rebuildNeighbors();
     }
     stats_.max_speed = std::max(stats_.max_speed, std::isfinite(umax) ? umax : 1e300);

@@ -143,6 +143,7 @@ class Simulation {
   std::string divergence_;
   void recordExtremes(double umax, const Strays& now);
   void removeLeavers();
+  Particles backup_, fine_backup_;  ///< the state before the step, for a rollback
   double initial_volume_ = 0;
   std::size_t initial_fluid_ = 0;
   std::function<bool()> stop_;
