@@ -380,8 +380,9 @@ TEST(MixedSourcePpe, PrescribedNeighboursAreDirichletValues) {
   PpeProblem free{b.parts, b.nl, b.c, 1e-3, 1000.0, unknown, div};
   std::vector<double> q(b.parts.size(), 0.0);
   ppe.solve(free, q);
-  for (std::size_t i = 0; i < b.parts.size(); ++i)
+  for (std::size_t i = 0; i < b.parts.size(); ++i) {
     if (unknown[i]) EXPECT_NEAR(q[i], 0.0, 1e-6);
+  }
 }
 
 // The same buffer-band problem through the stored pair weights and, with the coarse correction,
