@@ -381,7 +381,9 @@ TEST(MixedSourcePpe, PrescribedNeighboursAreDirichletValues) {
   std::vector<double> q(b.parts.size(), 0.0);
   ppe.solve(free, q);
   for (std::size_t i = 0; i < b.parts.size(); ++i) {
-    if (unknown[i]) EXPECT_NEAR(q[i], 0.0, 1e-6);
+    if (unknown[i]) {
+      EXPECT_NEAR(q[i], 0.0, 1e-6);
+    }
   }
 }
 
