@@ -10,7 +10,9 @@ geometry:
 fluid:
   - {min: [1.992, 0.0, 0.0], max: [3.22, 1.0, 0.55]}
 resolution: {spacing: 0.02}
-time: {end: 4.0, courant: 0.2, max_dt: 1.0e-3}
+# max_dt 0.5 ms: the coarse scene's 1 ms scaled with the spacing (README, "Stability limits"):
+# at 1 ms, 1 % of the water went through the floor by 0.98 s and the run stopped.
+time: {end: 4.0, courant: 0.2, max_dt: 5.0e-4}
 probes:
   pressure:
     P1: [0.8245, 0.471, 0.021]
