@@ -183,6 +183,17 @@ TEST(Physics, OverlapRegionInStillWaterStaysFull) {
   EXPECT_EQ(info["penetrations"]["max"].get<int>(), 0);
 }
 
+// overlap.band_pressure_shift = (l_c - l_f) / 2 lines the coarse surface (p = 0 at l_c / 2 below
+// it) up with the fine one (l_f / 2): the fine floor then reads rho g h within 1.5 % (measured
+// -0.6 %: 3 408 Pa against 3 430; without the shift -4.2 %, the coarse level's own bias).
+TEST(Physics, BandPressureShiftLinesTheFineFloorUpWithRhoGH) {
+  const auto dir = runCase("hydrostatic-overlap-shift", "hydrostatic-overlap.yaml",
+                           "--end-time 1.0 --set overlap.band_pressure_shift=0.0125");
+  ASSERT_FALSE(dir.empty());
+  const double rgh = 1000.0 * 9.8 * (0.4 - 0.05);
+  EXPECT_NEAR(meanOfLast(readProbes(dir / "probes.csv"), "floor", 0.1), rgh, 0.015 * rgh);
+}
+
 // The dam break through the region (issue 5): fine particles are born on the inflow side and
 // removed where they leave; counts and the volume drift are logged and bounded.
 TEST(Physics, OverlapDamBreakBirthsAndRemovals) {

@@ -21,7 +21,8 @@ OverlapCoupling::OverlapCoupling(const Scene& scene, const Level& coarse)
       depth_(scene.overlap->band_layers * scene.overlap->spacing),
       origin_(scene.tank.min),
       rho_g_(scene.density * scene.gravity),
-      hydrostatic_sampling_(scene.overlap->hydrostatic_sampling) {
+      hydrostatic_sampling_(scene.overlap->hydrostatic_sampling),
+      band_shift_(scene.density * scene.gravity.norm() * scene.overlap->band_pressure_shift) {
   const double eps = 1e-9;
   for (int a = 0; a < 3; ++a) {
     lo_[a] = long(std::ceil((region_.min[a] - origin_[a]) / l_f_ - eps));
@@ -194,7 +195,8 @@ bool OverlapCoupling::prescribedPressure(const Level& level, std::vector<std::ui
     if (p.kind[i] == Kind::Fluid && moved_[i] >= 0) {
       const auto k = std::size_t(moved_[i]);
       const double pc = pCell(k);
-      value[i] = std::max(0.0, pc + hydrostatic(pc, p.pos[i] - centre_[k]));
+      const double v = pc + hydrostatic(pc, p.pos[i] - centre_[k]);
+      value[i] = v > 0 ? std::max(0.0, v + band_shift_) : 0.0;
       fixed[i] = 1;
       any = true;
     } else if (p.kind[i] == Kind::Wall && active[i]) {
@@ -202,7 +204,8 @@ bool OverlapCoupling::prescribedPressure(const Level& level, std::vector<std::ui
       bool near = false;
       for (const auto& [a, x] : faces_) near = near || std::abs(p.pos[i][a] - x) < depth_;
       if (!near) continue;
-      value[i] = std::max(0.0, coarsePressureAt(p.pos[i]));
+      const double v = coarsePressureAt(p.pos[i]);
+      value[i] = v > 0 ? std::max(0.0, v + band_shift_) : 0.0;
       fixed[i] = 1;
       any = true;
     }

@@ -109,6 +109,7 @@ class OverlapCoupling : public StepHooks {
   double theta_ = 1.0;
   Vec3 rho_g_;
   bool hydrostatic_sampling_;
+  double band_shift_;  ///< rho |g| overlap.band_pressure_shift, added to wet band pressures
   /// Hydrostatic change of pressure from a wet sample to a point offset d from it,
   /// rho g.d, so that a Shepard mean over a kernel does not read the pressure at the
   /// samples' centroid (near the floor that is higher up, a few hundred Pa too low).

@@ -73,6 +73,11 @@ struct Overlap {
   double birth_clearance = 0.8;  ///< no birth within this many fine spacings of a fine particle
   /// Coarse pressures sampled at a point are moved there hydrostatically (rho g.d) first.
   bool hydrostatic_sampling = true;
+  /// Buffer band: the coarse pressure handed to the fine level is raised by rho |g| times this
+  /// depth [m] where it is wet. The coarse surface particles carry p = 0 half a coarse spacing
+  /// below the surface, the fine ones half a fine spacing: (l_c - l_f) / 2 lines the two up.
+  /// 0 (default) hands the coarse pressure over as it is (README, "To 4 s").
+  double band_pressure_shift = 0.0;
   /// The fine particles in covered imaginary cells: "buffer" (they take the coarse pressure as
   /// a Dirichlet value for the inner fine PPE and move with the coarse velocity) or "paper"
   /// (they are solved with (16) and moved by (17)/(18)). Measured in still water

@@ -54,7 +54,8 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
                     {"gradient", s.overlap->gradient}, {"birth_clearance", s.overlap->birth_clearance},
                     {"virtual_neighbour", s.overlap->virtual_neighbour},
                     {"hydrostatic_sampling", s.overlap->hydrostatic_sampling},
-                    {"band", s.overlap->band}, {"max_dt", s.overlap->max_dt}};
+                    {"band", s.overlap->band}, {"max_dt", s.overlap->max_dt},
+                    {"band_pressure_shift", s.overlap->band_pressure_shift}};
   return j;
 }
 

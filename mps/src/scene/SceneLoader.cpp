@@ -277,7 +277,7 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   if (const auto& num = root["numerics"]) readNumerics(r, num, s.numerics);
 
   if (const auto& ov = root["overlap"]) {
-    r.checkKeys(ov, "overlap", {"spacing", "region", "band_layers", "chi0", "gradient", "birth_clearance", "virtual_neighbour", "hydrostatic_sampling", "band", "max_dt"});
+    r.checkKeys(ov, "overlap", {"spacing", "region", "band_layers", "chi0", "gradient", "birth_clearance", "virtual_neighbour", "hydrostatic_sampling", "band", "max_dt", "band_pressure_shift"});
     r.require(ov, "overlap", "spacing");
     r.require(ov, "overlap", "region");
     Overlap o;
@@ -288,6 +288,8 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
       o.chi0 = r.number(ov["chi0"], "overlap.chi0");
       if (!(o.chi0 > 0 && o.chi0 < 1)) r.fail(ov["chi0"], "overlap.chi0", "a covered fraction: must lie in (0, 1)");
     }
+    if (ov["band_pressure_shift"])
+      o.band_pressure_shift = r.inRange(ov["band_pressure_shift"], "overlap.band_pressure_shift", -1.0, 1.0);
     if (ov["hydrostatic_sampling"])
       o.hydrostatic_sampling = r.boolean(ov["hydrostatic_sampling"], "overlap.hydrostatic_sampling");
     if (ov["virtual_neighbour"]) {
