@@ -343,22 +343,32 @@ TEST(SymmetricProduct, EqualsTheFullProductForAnyBandAndThreadCount) {
   EXPECT_EQ(ys[0], ys[1]);  // bit for bit
 }
 
-TEST(MixedSourcePpe, PrescribedNeighboursAreDirichletValues) {
-  // The two outer layers carry a prescribed linear pressure (the buffer band of an overlap
-  // region); the 4^3 inner particles have full neighbourhoods (r_e = 2.1 l0), no source. The
-  // discrete Laplacian of a linear field vanishes on a full lattice, so the solve must return
-  // the same linear field inside; with the outer layers as free surface (p = 0) it cannot.
-  Block b;
-  const auto lin = [](const Vec3& x) { return 1000.0 + 2000.0 * x.x() - 5000.0 * x.z(); };
-  std::vector<std::uint8_t> unknown(b.parts.size(), 0), fixed(b.parts.size(), 0);
+namespace {
+/// The buffer-band set-up of the Dirichlet tests: the two outer layers of the block carry
+/// bandPressure (prescribed, `fixed`), the 4^3 inner particles are the unknowns.
+double bandPressure(const Vec3& x) { return 1000.0 + 2000.0 * x.x() - 5000.0 * x.z(); }
+void prescribeOuterLayers(Block& b, std::vector<std::uint8_t>& unknown, std::vector<std::uint8_t>& fixed) {
+  unknown.assign(b.parts.size(), 0);
+  fixed.assign(b.parts.size(), 0);
   for (std::size_t i = 0; i < b.parts.size(); ++i) {
     const auto& x = b.parts.pos[i];
     const bool inner = (x.array() > 0.09).all() && (x.array() < 0.26).all();
     unknown[i] = inner;
     fixed[i] = !inner;
     b.parts.surface[i] = 0;
-    b.parts.p[i] = inner ? 0.0 : lin(x);
+    b.parts.p[i] = inner ? 0.0 : bandPressure(x);
   }
+}
+}  // namespace
+
+TEST(MixedSourcePpe, PrescribedNeighboursAreDirichletValues) {
+  // The two outer layers carry a prescribed linear pressure (the buffer band of an overlap
+  // region); the 4^3 inner particles have full neighbourhoods (r_e = 2.1 l0), no source. The
+  // discrete Laplacian of a linear field vanishes on a full lattice, so the solve must return
+  // the same linear field inside; with the outer layers as free surface (p = 0) it cannot.
+  Block b;
+  std::vector<std::uint8_t> unknown, fixed;
+  prescribeOuterLayers(b, unknown, fixed);
   std::vector<double> div(b.parts.size(), 0.0);
   MixedSourcePpe ppe(0.0, 0.0, 1e-12, 5000);
   PpeProblem pb{b.parts, b.nl, b.c, 1e-3, 1000.0, unknown, div};
@@ -371,7 +381,7 @@ TEST(MixedSourcePpe, PrescribedNeighboursAreDirichletValues) {
       EXPECT_EQ(p[i], b.parts.p[i]) << "a prescribed value was overwritten";
       continue;
     }
-    EXPECT_NEAR(p[i], lin(b.parts.pos[i]), 1e-6) << i;
+    EXPECT_NEAR(p[i], bandPressure(b.parts.pos[i]), 1e-6) << i;
     ++inner;
   }
   EXPECT_EQ(inner, 4 * 4 * 4);
@@ -392,16 +402,8 @@ TEST(MixedSourcePpe, PrescribedNeighboursAreDirichletValues) {
 // neighbours' rows exactly as in the assembly that evaluates the kernel.
 TEST_P(PpePreconditioner, PrescribedNeighboursStayOutOfTheSystem) {
   Block b;
-  const auto lin = [](const Vec3& x) { return 1000.0 + 2000.0 * x.x() - 5000.0 * x.z(); };
-  std::vector<std::uint8_t> unknown(b.parts.size(), 0), fixed(b.parts.size(), 0);
-  for (std::size_t i = 0; i < b.parts.size(); ++i) {
-    const auto& x = b.parts.pos[i];
-    const bool inner = (x.array() > 0.09).all() && (x.array() < 0.26).all();
-    unknown[i] = inner;
-    fixed[i] = !inner;
-    b.parts.surface[i] = 0;
-    b.parts.p[i] = inner ? 0.0 : lin(x);
-  }
+  std::vector<std::uint8_t> unknown, fixed;
+  prescribeOuterLayers(b, unknown, fixed);
   std::vector<double> div(b.parts.size(), 0.0), pairw(b.nl.index.size());
   for (std::size_t i = 0; i < b.parts.size(); ++i)
     for (auto k = b.nl.start[i]; k < b.nl.start[i + 1]; ++k)
@@ -426,7 +428,7 @@ TEST_P(PpePreconditioner, PrescribedNeighboursStayOutOfTheSystem) {
     if (fixed[i]) {
       EXPECT_EQ(p[i], b.parts.p[i]) << "a prescribed value was overwritten";
     } else {
-      EXPECT_NEAR(p[i], lin(b.parts.pos[i]), 1e-6) << i;
+      EXPECT_NEAR(p[i], bandPressure(b.parts.pos[i]), 1e-6) << i;
     }
   }
 }

@@ -195,8 +195,7 @@ bool OverlapCoupling::prescribedPressure(const Level& level, std::vector<std::ui
     if (p.kind[i] == Kind::Fluid && moved_[i] >= 0) {
       const auto k = std::size_t(moved_[i]);
       const double pc = pCell(k);
-      const double v = pc + hydrostatic(pc, p.pos[i] - centre_[k]);
-      value[i] = v > 0 ? std::max(0.0, v + band_shift_) : 0.0;
+      value[i] = bandValue(pc + hydrostatic(pc, p.pos[i] - centre_[k]));
       fixed[i] = 1;
       any = true;
     } else if (p.kind[i] == Kind::Wall && active[i]) {
@@ -204,8 +203,7 @@ bool OverlapCoupling::prescribedPressure(const Level& level, std::vector<std::ui
       bool near = false;
       for (const auto& [a, x] : faces_) near = near || std::abs(p.pos[i][a] - x) < depth_;
       if (!near) continue;
-      const double v = coarsePressureAt(p.pos[i]);
-      value[i] = v > 0 ? std::max(0.0, v + band_shift_) : 0.0;
+      value[i] = bandValue(coarsePressureAt(p.pos[i]));
       fixed[i] = 1;
       any = true;
     }

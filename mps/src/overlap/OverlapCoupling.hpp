@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <utility>
@@ -110,6 +111,8 @@ class OverlapCoupling : public StepHooks {
   Vec3 rho_g_;
   bool hydrostatic_sampling_;
   double band_shift_;  ///< rho |g| overlap.band_pressure_shift, added to wet band pressures
+  /// The Dirichlet value the band hands the fine PPE for a coarse pressure p: dry stays 0.
+  double bandValue(double p) const { return p > 0 ? std::max(0.0, p + band_shift_) : 0.0; }
   /// Hydrostatic change of pressure from a wet sample to a point offset d from it,
   /// rho g.d, so that a Shepard mean over a kernel does not read the pressure at the
   /// samples' centroid (near the floor that is higher up, a few hundred Pa too low).
