@@ -1,0 +1,101 @@
+#include "overlap/OverlapStepper.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "output/Checkpoint.hpp"
+
+namespace overmps {
+
+OverlapStepper::OverlapStepper(const Scene& scene, const Level& coarse, std::unique_ptr<Level> fine)
+    : fine_(std::move(fine)),
+      cells_(scene, coarse),
+      band_(makeBand(scene, cells_)),
+      exchange_(cells_, scene.overlap->birth_clearance),
+      dt_cap_(scene.overlap->max_dt > 0 ? scene.overlap->max_dt
+                                        : scene.max_dt * scene.overlap->spacing / scene.spacing),
+      courant_(scene.courant),
+      max_speed_(scene.numerics.max_speed) {
+  exchange_.removal(*fine_);
+  fine_->setHooks(band_.get());
+  cells_.sampleCoarse(1);
+  fine_->prepare();
+  stats_.fluid_max = stats_.fluid_initial = fine_->particles().count(Kind::Fluid);
+}
+
+OverlapStepper::Advanced OverlapStepper::advance(double dt) {
+  Advanced a;
+  cells_.keepStart();  // the values sampled at the end of the last step are this one's start
+  cells_.sampleCoarse(1);
+  const double umax = fine_->maxFluidSpeed();
+  double dtf = std::min(dt, dt_cap_);
+  if (umax > 0) dtf = std::min(dtf, courant_ * cells_.spacing() / umax);
+  const int sub = std::max(1, int(std::ceil(dt / dtf - 1e-9)));
+  for (int k = 1; k <= sub; ++k) {
+    cells_.setTheta(double(k) / sub);
+    const int born = exchange_.birth(*fine_);
+    stats_.births += born;
+    if (born > 0) fine_->rebuildNeighbors();
+    fine_->step(dt / sub);
+    stats_.removals += exchange_.removal(*fine_);
+    ++stats_.substeps;
+    a.particle_steps += double(fine_->particles().size());
+    if (!(fine_->maxFluidSpeed() <= max_speed_)) {
+      a.ok = false;
+      break;
+    }
+  }
+  return a;
+}
+
+double OverlapStepper::volumeDrift() const {
+  const double vc = cells_.coarseVolumeInRegion();
+  const double vf = double(fine_->particles().count(Kind::Fluid)) * std::pow(cells_.spacing(), 3);
+  return vc > 0 ? (vf - vc) / vc : 0.0;
+}
+
+void OverlapStepper::record(double time, double initial_volume) {
+  const auto nf = fine_->particles().count(Kind::Fluid);
+  stats_.fluid_max = std::max(stats_.fluid_max, nf);
+  const double drift = volumeDrift();
+  // While only a trickle has entered the region the ratio means little.
+  if (cells_.coarseVolumeInRegion() > 0.05 * initial_volume) stats_.drift_max = std::max(stats_.drift_max, std::abs(drift));
+  if (stats_.history.empty() || time >= stats_.history.back()[0] + 0.01 - 1e-12)
+    stats_.history.push_back({time, double(nf), double(stats_.births), double(stats_.removals), drift});
+}
+
+void OverlapStats::save(CheckpointWriter& w) const {
+  w.tag("OVST");
+  w.put(substeps);
+  w.put(births);
+  w.put(removals);
+  w.put(fluid_initial);
+  w.put(fluid_max);
+  w.put(drift_max);
+  w.put(history);
+}
+
+void OverlapStats::load(CheckpointReader& r) {
+  r.tag("OVST");
+  r.get(substeps);
+  r.get(births);
+  r.get(removals);
+  r.get(fluid_initial);
+  r.get(fluid_max);
+  r.get(drift_max);
+  r.get(history);
+}
+
+void OverlapStepper::save(CheckpointWriter& w) const {
+  fine_->save(w);
+  cells_.save(w);
+  stats_.save(w);
+}
+
+void OverlapStepper::load(CheckpointReader& r) {
+  fine_->load(r);
+  cells_.load(r);
+  stats_.load(r);
+}
+
+}  // namespace overmps

@@ -1,0 +1,72 @@
+#pragma once
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "level/Level.hpp"
+#include "overlap/Band.hpp"
+#include "overlap/Exchange.hpp"
+#include "overlap/ImaginaryCells.hpp"
+#include "scene/Scene.hpp"
+
+namespace overmps {
+
+class CheckpointWriter;
+class CheckpointReader;
+
+/// The fine level's figures over a run (run.json "overlap").
+struct OverlapStats {
+  long substeps = 0;
+  long births = 0, removals = 0;
+  std::size_t fluid_initial = 0, fluid_max = 0;
+  double drift_max = 0;  ///< max |V_fine - V_coarse,region| / V_coarse,region
+  std::vector<std::array<double, 5>> history;  ///< t, fine fluid, births, removals, drift
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
+};
+
+/// The overlapping particle technique (section 3 of the paper): a fine level in a region of the
+/// tank, one-way coupled to the coarse level that fills the whole tank. The coarse level never
+/// sees the fine one; after each coarse step, advance() takes the fine level over the same
+/// time in sub-steps, with the coarse values at the imaginary cells (ImaginaryCells), the band
+/// strategy (Band, overlap.band) in the fine step and the births and removals (Exchange)
+/// around each sub-step.
+class OverlapStepper {
+ public:
+  /// fine: the fine level, its fluid only inside the region (sim/Factory makes it).
+  OverlapStepper(const Scene& scene, const Level& coarse, std::unique_ptr<Level> fine);
+
+  struct Advanced {
+    bool ok = true;             ///< false: a fine fluid speed above numerics.max_speed
+    double particle_steps = 0;  ///< fine particles summed over the sub-steps
+  };
+  /// The fine level over the coarse step of length dt the coarse level has just taken: as many
+  /// sub-steps as the fine level's Courant limit and its cap (overlap.max_dt; default
+  /// time.max_dt l_f / l_c) need, the coarse values at the imaginary cells interpolated
+  /// linearly in time between the start and the end of the coarse step; before each
+  /// sub-step births, after it removals.
+  Advanced advance(double dt);
+  /// After a step that held: the fine fluid count, the drift and the history row (every
+  /// 0.01 s). The largest drift is taken once the region holds 5 % of initial_volume.
+  void record(double time, double initial_volume);
+
+  const Level& fine() const { return *fine_; }
+  const ImaginaryCells& cells() const { return cells_; }
+  const OverlapStats& stats() const { return stats_; }
+  /// Fine water volume against the coarse water volume in the region: (V_f - V_c) / V_c.
+  double volumeDrift() const;
+
+  /// The fine level, the coarse samples and the figures.
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
+
+ private:
+  std::unique_ptr<Level> fine_;
+  ImaginaryCells cells_;
+  std::unique_ptr<Band> band_;
+  Exchange exchange_;
+  OverlapStats stats_;
+  double dt_cap_, courant_, max_speed_;
+};
+
+}  // namespace overmps
