@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "overlap/Band.hpp"
+#include "overlap/BandModel.hpp"
 
 namespace overmps {
 
@@ -16,10 +16,10 @@ namespace overmps {
 /// pressure too (they miss the fluid beyond the face). The band (3 cells) is deeper than the
 /// kernel radius (2.5 l_f), so every solved fine particle has a full neighbourhood and (16)-(18)
 /// are not needed.
-class BufferBand : public Band {
+class BufferBand : public BandModel {
  public:
   /// shift: rho |g| overlap.band_pressure_shift, added to wet band pressures.
-  BufferBand(const ImaginaryCells& cells, double shift) : Band(cells), shift_(shift) {}
+  BufferBand(const ImaginaryCells& cells, double shift) : BandModel(cells), shift_(shift) {}
   void afterNeighbors(Level& level, double dt) override;
   void afterSurface(Level& level) override;
   bool prescribedPressure(const Level& level, std::vector<std::uint8_t>& fixed,

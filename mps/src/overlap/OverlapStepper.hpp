@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "level/Level.hpp"
-#include "overlap/Band.hpp"
+#include "overlap/BandModel.hpp"
 #include "overlap/Exchange.hpp"
 #include "overlap/ImaginaryCells.hpp"
 #include "scene/Scene.hpp"
@@ -29,7 +29,7 @@ struct OverlapStats {
 /// tank, one-way coupled to the coarse level that fills the whole tank. The coarse level never
 /// sees the fine one; after each coarse step, advance() takes the fine level over the same
 /// time in sub-steps, with the coarse values at the imaginary cells (ImaginaryCells), the band
-/// strategy (Band, overlap.band) in the fine step and the births and removals (Exchange)
+/// model (BandModel, overlap.band) in the fine step and the births and removals (Exchange)
 /// around each sub-step.
 class OverlapStepper {
  public:
@@ -63,7 +63,7 @@ class OverlapStepper {
  private:
   std::unique_ptr<Level> fine_;
   ImaginaryCells cells_;
-  std::unique_ptr<Band> band_;
+  std::unique_ptr<BandModel> band_;
   Exchange exchange_;
   OverlapStats stats_;
   double dt_cap_, courant_, max_speed_;

@@ -2,7 +2,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "overlap/Band.hpp"
+#include "overlap/BandModel.hpp"
 
 namespace overmps {
 
@@ -16,10 +16,10 @@ namespace overmps {
 ///    the neighbours present plus the missing part as one virtual neighbour.
 /// In still water this band lets the fine pressure swing by thousands of Pa (README
 /// "Overlapping MPS"); the buffer band is the default.
-class PaperBand : public Band {
+class PaperBand : public BandModel {
  public:
   PaperBand(const ImaginaryCells& cells, bool difference, bool centroid)
-      : Band(cells), difference_(difference), centroid_(centroid) {}
+      : BandModel(cells), difference_(difference), centroid_(centroid) {}
   bool ppeCorrection(const Level& level, std::vector<double>& weight, std::vector<double>& p_cell) override;
   bool gradientReference(const Level& level, std::vector<double>& p_self, std::vector<Vec3>& extra) override;
 

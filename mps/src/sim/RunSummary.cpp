@@ -46,6 +46,7 @@ nlohmann::ordered_json runSummary(const Simulation& sim, const std::string& stat
   const std::size_t fluid = p.count(Kind::Fluid);
   nlohmann::ordered_json j;
   j["status"] = status;
+  if (!sim.provenance().is_null()) j["provenance"] = sim.provenance();
   j["end_time"] = sim.time();
   j["requested_end_time"] = end_time;
   j["steps"] = stats.steps;

@@ -196,7 +196,7 @@ Simulation::Outcome Simulation::run(const std::filesystem::path& out, double end
   // Rows written after the checkpoint (by a run killed later) are dropped and computed again.
   if (resume_) std::filesystem::resize_file(out / "probes.csv", resume_->csv_bytes);
   ProbeCsv csv(out / "probes.csv", probes_.names(), resume_.has_value());
-  VtkSeries vtk(out);
+  VtkSeries vtk(out, VtkOptions::of(scene_));
   if (resume_ && scene_.vtk_interval > 0) vtk.resume(resume_->frames);
   std::vector<double> values;
   auto sample = [&] {

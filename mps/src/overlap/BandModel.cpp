@@ -1,11 +1,11 @@
-#include "overlap/Band.hpp"
+#include "overlap/BandModel.hpp"
 
 #include "overlap/BufferBand.hpp"
 #include "overlap/PaperBand.hpp"
 
 namespace overmps {
 
-void Band::afterSurface(Level& level) {
+void BandModel::afterSurface(Level& level) {
   auto& p = level.particles();
   const auto& active = level.active();
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -15,9 +15,11 @@ void Band::afterSurface(Level& level) {
   }
 }
 
-std::unique_ptr<Band> makeBand(const Scene& scene, const ImaginaryCells& cells) {
+std::unique_ptr<BandModel> makeBand(const Scene& scene, const ImaginaryCells& cells) {
   const auto& o = *scene.overlap;
-  if (o.band == "paper") return std::make_unique<PaperBand>(cells, o.gradient == "difference", o.virtual_neighbour == "centroid");
+  if (o.band == Band::Paper)
+    return std::make_unique<PaperBand>(cells, o.gradient == BandGradient::Difference,
+                                       o.virtual_neighbour == VirtualNeighbour::Centroid);
   return std::make_unique<BufferBand>(cells, scene.density * scene.gravity.norm() * o.band_pressure_shift);
 }
 

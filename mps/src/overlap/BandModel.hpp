@@ -9,9 +9,9 @@ namespace overmps {
 
 /// What the fine level does with its particles in the imaginary cells: a strategy of the
 /// fine level's step (StepHooks), chosen by overlap.band (makeBand).
-class Band : public StepHooks {
+class BandModel : public StepHooks {
  public:
-  explicit Band(const ImaginaryCells& cells) : cells_(cells) {}
+  explicit BandModel(const ImaginaryCells& cells) : cells_(cells) {}
   /// Free surface in the imaginary cells: a particle there is on the surface when its cell is
   /// not covered by coarse fluid (chi <= chi_0); (10)-(11) would call every particle there a
   /// surface particle, its neighbourhood being cut by the face.
@@ -22,6 +22,6 @@ class Band : public StepHooks {
 };
 
 /// overlap.band: "buffer" (BufferBand) or "paper" (PaperBand).
-std::unique_ptr<Band> makeBand(const Scene& scene, const ImaginaryCells& cells);
+std::unique_ptr<BandModel> makeBand(const Scene& scene, const ImaginaryCells& cells);
 
 }  // namespace overmps
