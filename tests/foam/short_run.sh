@@ -5,6 +5,9 @@
 #   postProcessing/heightH1..4/0/alpha.water  columns of points at the gauges' (x, y)
 #   postProcessing/waterVolume/0/volFieldValue.dat  first row = 1.228 x 1 x 0.55 within 0.5 %
 #   postProcessing/freeSurface/<time>/*.vtp|vtk
+#   postProcessing/solverInfo/0/solverInfo.dat  one row per time step, p_rgh iterations
+#   freeSurface.pvd  every freeSurface/<time>/*.vtp at its time;  case.foam
+#   system/*Dict  --end-time set by foamDictionary, a default value left as written
 #   log.checkMesh  "Mesh OK", domain bounding box = the tank
 # Usage: short_run.sh CASE_DIR [NP]      exit 77 = skipped (no OpenFOAM)
 set -uo pipefail
@@ -98,6 +101,34 @@ else bad "no $f"; fi
 s=$(ls "$pp"/freeSurface/*/*.vt[kp] 2>/dev/null | wc -l)
 [ "$s" -ge 2 ] && ok "freeSurface: $s isosurface files ($(ls "$pp"/freeSurface | tr '\n' ' '))" ||
     bad "freeSurface: $s files"
+
+# --- solverInfo: a row per time step (as many as the pressure probes have) ---
+f="$pp/solverInfo/0/solverInfo.dat"
+if [ -f "$f" ]; then
+    col=$(awk '/^# Time/ { for (i = 2; i <= NF; i++) if ($i == "p_rgh_iters") print i - 1 }' "$f")
+    n=$(awk -v c="${col:-0}" '!/^#/ && NF { if (c > 0 && $c ~ /^[0-9]+$/) n++; else bad++ } END { print bad ? -1 : n + 0 }' "$f")
+    [ "$n" -eq "$(grep -vc '^#' "$pp/probes/0/p")" ] && ok "solverInfo: $n rows with p_rgh_iters (column $col)" ||
+        bad "solverInfo: $n rows with p_rgh_iters (column ${col:-none}), probes have $(grep -vc '^#' "$pp/probes/0/p")"
+else bad "no $f"; fi
+
+# --- for ParaView: case.foam, freeSurface.pvd listing every isosurface at its time ---
+[ -f "$run/case.foam" ] && ok "case.foam" || bad "no case.foam"
+if [ -f "$run/freeSurface.pvd" ]; then
+    listed=$(sed -n 's/.*timestep="\([^"]*\)".*file="\([^"]*\)".*/\1 \2/p' "$run/freeSurface.pvd")
+    want=$(cd "$run" && for d in postProcessing/freeSurface/*/; do ls "$d"*.vtp; done | awk -F/ '{ print $3, $0 }' | sort -g)
+    [ -n "$listed" ] && [ "$listed" = "$want" ] && ok "freeSurface.pvd: $(echo "$listed" | wc -l) surfaces in time order" ||
+        bad "freeSurface.pvd lists '$listed', the case has '$want'"
+    (cd "$run" && echo "$listed" | while read -r t file; do [ -f "$file" ] || exit 1; done) ||
+        bad "freeSurface.pvd names a file that is not there"
+else bad "no freeSurface.pvd"; fi
+
+# --- run settings: foamDictionary set what differs, left the rest as written ---
+[ "$(foamDictionary -disableFunctionEntries -entry endTime -value "$run/system/controlDict")" = 0.05 ] &&
+    ok "controlDict endTime 0.05 (foamDictionary -set)" || bad "controlDict endTime is not 0.05"
+if [ "$np" -eq 2 ]; then  # the default: decomposeParDict untouched, comments and all
+    cmp -s "$case_src/system/decomposeParDict" "$run/system/decomposeParDict" &&
+        ok "decomposeParDict as written (np 2 is its value)" || bad "decomposeParDict rewritten though np 2 is its value"
+fi
 
 # --- logs ---
 grep -q '^End' "$run/log.interFoam" && ok "interFoam ran to the end" || bad "interFoam did not end"
