@@ -21,12 +21,14 @@ namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
   CLI::App app{"overmps-compare: MPS runs vs OpenFOAM VOF vs SPHERIC Test 2 experiment"};
-  std::vector<std::string> mps;
-  std::string vof, exp, out, criteria_file, surface_times;
+  std::vector<std::string> mps, vof;
+  std::string exp, out, criteria_file, surface_times;
   CompareOptions opt;
   bool no_plots = false;
   app.add_option("--mps", mps, "MPS run directory (written by `overmps run`), optionally DIR:LABEL; repeatable");
-  app.add_option("--vof", vof, "OpenFOAM interFoam case directory");
+  app.add_option("--vof", vof,
+                 "OpenFOAM interFoam case directory, optionally DIR:LABEL; repeatable: the first is the "
+                 "reference of the vs_vof metrics, the others are compared with the experiment");
   app.add_option("--exp", exp, "SPHERIC Test 2 data file (test_case_2_exp_data.dat)");
   app.add_option("--out", out, "report directory")->required();
   app.add_option("--criteria", criteria_file, "YAML thresholds on metrics (see compare/README.md)");
@@ -42,7 +44,13 @@ int main(int argc, char** argv) {
   }
   try {
     for (const auto& m : mps) opt.mps.push_back(parse_mps_spec(m));
-    if (!vof.empty()) opt.vof = vof;
+    for (std::size_t k = 0; k < vof.size(); ++k) {
+      const MpsRunSpec spec = parse_mps_spec(vof[k]);
+      if (k == 0)
+        opt.vof = spec.dir;
+      else
+        opt.more_vof.push_back(spec);
+    }
     if (!exp.empty()) opt.exp = exp;
     opt.out = out;
     opt.plots = !no_plots;

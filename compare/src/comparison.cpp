@@ -100,6 +100,31 @@ DepthGrid grid_for(const RunInfo& info, double cell) {
   return g;
 }
 
+/// A VOF case's block of metrics.json: its probes against the experiment, its run figures.
+json vof_json(const VofCase& c, const std::map<std::string, TimeSeries>* exp, const MetricParams& mp) {
+  std::map<std::string, TimeSeries> sig = c.pressure;
+  for (const auto& [k, v] : c.height) sig[k] = v;
+  json v = probe_block(sig, exp, nullptr, mp);
+  v["dir"] = c.dir.string();
+  v["wall_time_s"] = opt_num(c.wall_time_s);
+  v["execution_time_s"] = opt_num(c.execution_time_s);
+  v["end_time"] = opt_num(c.end_time);
+  v["steps"] = c.steps ? json(*c.steps) : json(nullptr);
+  v["cells"] = c.cells ? json(*c.cells) : json(nullptr);
+  v["ppe_iterations"] = {{"mean", opt_num(c.p_rgh_iterations_mean)},
+                         {"max", c.p_rgh_iterations_max ? json(*c.p_rgh_iterations_max) : json(nullptr)},
+                         {"what", "iterations of the first p_rgh solve of each time step (solverInfo)"}};
+  if (c.water_volume && !c.water_volume->empty()) {
+    double a = c.water_volume->v.front(), b = c.water_volume->v.back();
+    v["water_volume"] = {{"initial", a}, {"final", b}, {"rel_change", a != 0 ? json((b - a) / a) : json(nullptr)}};
+  } else {
+    v["water_volume"] = nullptr;
+  }
+  v["surface_times"] = json::array();
+  for (const auto& s : c.surfaces) v["surface_times"].push_back(s.first);
+  return v;
+}
+
 }  // namespace
 
 bool is_pressure_probe(const std::string& n) { return probe_name(n, 'P'); }
@@ -142,6 +167,13 @@ void Comparison::load() {
     runs_.push_back(std::move(r));
   }
   if (opt_.vof) vof_ = read_vof_case(*opt_.vof);
+  for (const auto& spec : opt_.more_vof) {
+    std::string label = spec.label.empty() ? "VOF-" + fs::absolute(spec.dir).lexically_normal().filename().string()
+                                           : spec.label;
+    std::string base = label;
+    for (int k = 2; vof_more_.count(label) || label == "VOF"; ++k) label = base + "-" + std::to_string(k);
+    vof_more_.emplace(label, read_vof_case(spec.dir));
+  }
   if (opt_.exp) {
     if (fs::is_regular_file(*opt_.exp))
       exp_ = read_experiment(*opt_.exp);
@@ -165,6 +197,7 @@ const json& Comparison::compute() {
                            {"note", "columns labelled H1 and H3 swapped on reading (true H1 at x=0.496)"}};
   if (!opt_.vof) in["vof"] = {{"available", false}, {"note", "--vof not given"}};
   else in["vof"] = {{"available", true}, {"dir", vof_->dir.string()}, {"missing", vof_->missing}};
+  for (const auto& [label, c] : vof_more_) in["vof_runs"][label] = {{"dir", c.dir.string()}, {"missing", c.missing}};
   in["runs"] = json::array();
   for (const auto& r : runs_) in["runs"].push_back({{"label", r.label}, {"dir", r.dir.string()}, {"missing", r.missing}});
   m["inputs"] = in;
@@ -183,21 +216,9 @@ const json& Comparison::compute() {
       e[name] = is_pressure_probe(name) ? pressure_json(s, mp) : height_json(s, mp);
     m["experiment"] = e;
   }
-  if (vof_) {
-    json v = probe_block(vof_sig, exp, nullptr, mp);
-    v["wall_time_s"] = opt_num(vof_->wall_time_s);
-    v["execution_time_s"] = opt_num(vof_->execution_time_s);
-    v["end_time"] = opt_num(vof_->end_time);
-    if (vof_->water_volume && !vof_->water_volume->empty()) {
-      double a = vof_->water_volume->v.front(), b = vof_->water_volume->v.back();
-      v["water_volume"] = {{"initial", a}, {"final", b}, {"rel_change", a != 0 ? json((b - a) / a) : json(nullptr)}};
-    } else {
-      v["water_volume"] = nullptr;
-    }
-    v["surface_times"] = json::array();
-    for (const auto& s : vof_->surfaces) v["surface_times"].push_back(s.first);
-    m["vof"] = v;
-  }
+  if (vof_) m["vof"] = vof_json(*vof_, exp, mp);
+  // Further VOF cases (other cell sizes): against the experiment, in the run-time table.
+  for (const auto& [label, c] : vof_more_) m["vof_runs"][label] = vof_json(c, exp, mp);
   m["runs"] = json::object();
   for (auto& r : runs_) {
     json j = probe_block(r.probes, exp, vofp, mp);
@@ -347,6 +368,8 @@ void Comparison::plot() {
       if (e.is_number()) v.push_back({label, src["wall_time_s"].get<double>(), e.get<double>()});
     };
     if (metrics_.contains("vof")) add("VOF", metrics_["vof"]);
+    if (metrics_.contains("vof_runs"))
+      for (auto it = metrics_["vof_runs"].begin(); it != metrics_["vof_runs"].end(); ++it) add(it.key(), it.value());
     for (auto it = metrics_["runs"].begin(); it != metrics_["runs"].end(); ++it) add(it.key(), it.value());
     return v;
   };

@@ -26,12 +26,13 @@ struct MpsRunSpec {
   std::string label;  ///< empty: scene name, else directory name
 };
 
-/// Parses `DIR[:LABEL]` (split at the last ':' when what follows holds no '/').
+/// Parses `DIR[:LABEL]` (split at the last ':' when what follows holds no '/'); --mps and --vof.
 MpsRunSpec parse_mps_spec(const std::string& arg);
 
 struct CompareOptions {
   std::vector<MpsRunSpec> mps;
-  std::optional<std::filesystem::path> vof;
+  std::optional<std::filesystem::path> vof;  ///< the VOF reference (vs_vof)
+  std::vector<MpsRunSpec> more_vof;           ///< further VOF cases: vs the experiment only
   std::optional<std::filesystem::path> exp;
   std::filesystem::path out;
   std::vector<double> surface_times{0.56};
@@ -80,6 +81,7 @@ class Comparison {
   CompareOptions opt_;
   std::vector<MpsRun> runs_;
   std::optional<VofCase> vof_;
+  std::map<std::string, VofCase> vof_more_;  ///< by label
   std::optional<std::map<std::string, TimeSeries>> exp_;
   nlohmann::json metrics_;
   std::vector<PlotRef> plots_;

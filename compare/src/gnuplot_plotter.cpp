@@ -116,13 +116,27 @@ std::string GnuplotPlotter::scatter(const std::string& name, const std::string& 
   gp << "set title " << quote(title) << " noenhanced\nset xlabel " << quote(xlabel)
      << "\nset ylabel " << quote(ylabel) << "\nset grid\nset offsets graph 0.1, graph 0.25, graph 0.1, graph 0.1\n";
   if (logx) gp << "set logscale x\n";
+  const std::string front = name + "-front.dat";
+  std::ofstream fd(dir_ / front);
+  fd << "# x y label: the Pareto front (no point is better in both)\n";
+  for (const auto& p : pareto_front(pts)) fd << p.x << " " << p.y << " " << quote(p.label) << "\n";
   if (pts.empty())
     gp << "set label 1 'no data' at graph 0.5,0.5 center\nplot NaN notitle\n";
   else
     gp << "plot " << quote(dat) << " using 1:2 with points pt 7 ps 1.5 notitle, \\\n     " << quote(dat)
-       << " using 1:2:3 with labels offset 1,1 left noenhanced notitle\n";
+       << " using 1:2:3 with labels offset 1,1 left noenhanced notitle, \\\n     " << quote(front)
+       << " using 1:2 with steps lw 1 dt 2 lc rgb 'gray40' title 'Pareto front'\n";
   scripts_.push_back(name + ".gp");
   return name + ".png";
+}
+
+std::vector<GnuplotPlotter::Point> GnuplotPlotter::pareto_front(std::vector<Point> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::vector<Point> front;
+  double best = INFINITY;
+  for (const auto& p : pts)
+    if (p.y < best) front.push_back(p), best = p.y;
+  return front;
 }
 
 bool GnuplotPlotter::render() {

@@ -30,7 +30,7 @@ class GnuplotPlotter {
     std::string label;
     double x, y;
   };
-  /// Labelled points, x on a log axis when `logx`.
+  /// Labelled points, x on a log axis when `logx`, with their Pareto front (NAME-front.dat).
   std::string scatter(const std::string& name, const std::string& title, const std::string& xlabel,
                       const std::string& ylabel, const std::vector<Point>& pts, bool logx);
 
@@ -39,6 +39,9 @@ class GnuplotPlotter {
   bool render();
   const std::vector<std::string>& errors() const { return errors_; }
   const std::filesystem::path& dir() const { return dir_; }
+
+  /// The points no other point beats in both x and y (smaller is better), by increasing x.
+  static std::vector<Point> pareto_front(std::vector<Point> pts);
 
   /// A label made safe for file names.
   static std::string safe(const std::string& s);

@@ -39,6 +39,8 @@ std::vector<Source> sources(const json& m, bool with_exp) {
   std::vector<Source> s;
   if (with_exp && m.contains("experiment")) s.push_back({"experiment", &m["experiment"]});
   if (m.contains("vof")) s.push_back({"VOF", &m["vof"]});
+  if (m.contains("vof_runs"))
+    for (auto it = m["vof_runs"].begin(); it != m["vof_runs"].end(); ++it) s.push_back({it.key(), &it.value()});
   if (m.contains("runs"))
     for (auto it = m["runs"].begin(); it != m["runs"].end(); ++it) s.push_back({it.key(), &it.value()});
   return s;

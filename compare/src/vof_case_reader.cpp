@@ -1,6 +1,8 @@
 #include "vof_case_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <regex>
 
 #include "foam_table_reader.hpp"
@@ -46,6 +48,52 @@ void read_interfoam_log(const fs::path& file, VofCase& c) {
       c.end_time = std::atof(m[1].str().c_str());
     }
   }
+}
+
+std::vector<fs::path> read_solver_info(const fs::path& dir, VofCase& c) {
+  // One file per start time (a restart adds one); a later one overrides the times it covers.
+  std::vector<std::pair<double, long>> rows;  // time, p_rgh iterations
+  std::vector<fs::path> used;
+  for (const auto& [t0, d] : time_directories(dir)) {
+    const fs::path f = d / "solverInfo.dat";
+    if (!fs::is_regular_file(f)) continue;
+    used.push_back(f);
+    while (!rows.empty() && rows.back().first >= t0) rows.pop_back();
+    long col = -1, ln = 0;
+    for (const auto& line : read_lines(f)) {
+      ++ln;
+      const auto w = split_ws(trim(line));
+      if (w.empty()) continue;
+      if (w[0] == "#") {  // "# Time  p_rgh_solver  p_rgh_initial  p_rgh_final  p_rgh_iters ..."
+        for (std::size_t k = 1; k < w.size(); ++k)
+          if (w[k] == "p_rgh_iters") col = long(k) - 1;
+        continue;
+      }
+      if (w[0][0] == '#') continue;
+      if (col < 0) throw InputError(f, "no p_rgh_iters column in the header", ln);
+      if (long(w.size()) <= col) throw InputError(f, "a row without its p_rgh_iters column", ln);
+      rows.emplace_back(parse_number(w[0], f, ln), long(parse_number(w[col], f, ln)));
+    }
+  }
+  if (rows.empty()) return used;
+  long sum = 0, max = 0;
+  for (const auto& r : rows) sum += r.second, max = std::max(max, r.second);
+  c.steps = long(rows.size());
+  c.end_time = rows.back().first;
+  c.p_rgh_iterations_mean = double(sum) / double(rows.size());
+  c.p_rgh_iterations_max = max;
+  return used;
+}
+
+std::optional<long> read_mesh_cells(const fs::path& owner) {
+  std::ifstream in(owner, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  std::smatch m;
+  if (std::regex_search(head, m, std::regex(R"(note\s+"[^"]*nCells:\s*([0-9]+))")))
+    return std::stol(m[1].str());
+  return std::nullopt;
 }
 
 VofCase read_vof_case(const fs::path& dir) {
@@ -100,8 +148,16 @@ VofCase read_vof_case(const fs::path& dir) {
     c.water_volume = std::move(s);
   }
 
+  auto info = read_solver_info(pp / "solverInfo", c);
+  if (info.empty()) c.missing.push_back("postProcessing/solverInfo/<t0>/solverInfo.dat");
+  c.files_read.insert(c.files_read.end(), info.begin(), info.end());
+  c.cells = read_mesh_cells(dir / "constant/polyMesh/owner");
+  if (!c.cells) c.missing.push_back("constant/polyMesh/owner: the nCells note");
+
   if (fs::is_regular_file(dir / "log.interFoam")) {
+    const auto end_time = c.end_time;
     read_interfoam_log(dir / "log.interFoam", c);
+    if (end_time) c.end_time = end_time;  // solverInfo's, not the log's
     c.files_read.push_back(dir / "log.interFoam");
     if (!c.wall_time_s) c.missing.push_back("log.interFoam: ExecutionTime/ClockTime line");
   } else {

@@ -8,6 +8,7 @@ add_executable(overmps_compare_tests
   test_surface.cpp
   test_criteria.cpp
   test_app.cpp
+  test_plotter.cpp
 )
 target_link_libraries(overmps_compare_tests PRIVATE overmps_compare_lib overmps_test_support GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)

@@ -172,3 +172,25 @@ TEST(App, MissingExperimentComparesAgainstVofOnly) {
   ss << rep.rdbuf();
   EXPECT_NE(ss.str().find("compared against VOF only"), std::string::npos);
 }
+
+// A second --vof (another cell size) is compared with the experiment and listed with the runs
+// in the run-time table and plot; the first stays the reference of vs_vof.
+TEST(App, FurtherVofCasesJoinTheRunTimeComparison) {
+  Fixture f;
+  fs::copy(f.vof, f.d / "vof2", fs::copy_options::recursive);
+  std::string out;
+  ASSERT_EQ(f.run_tool(f.common() + " --vof " + (f.d / "vof2").string() + ":vof-coarse --out " + (f.d / "r").string(),
+                       &out), 0) << out;
+  auto m = load(f.d / "r" / "metrics.json");
+  ASSERT_TRUE(m["vof_runs"].contains("vof-coarse")) << m["vof_runs"].dump();
+  const auto& v = m["vof_runs"]["vof-coarse"];
+  EXPECT_DOUBLE_EQ(v["P1"]["vs_exp"]["peak_rel_error"].get<double>(),
+                   m["vof"]["P1"]["vs_exp"]["peak_rel_error"].get<double>());  // the same case copied
+  EXPECT_FALSE(v["P1"].contains("vs_vof"));
+  EXPECT_DOUBLE_EQ(v["wall_time_s"].get<double>(), 90);
+  EXPECT_NEAR(m["runs"]["ov"]["P1"]["vs_vof"]["peak_time_error"].get<double>(), 0.01, 1.2e-3);  // still the first
+  EXPECT_NE(support::slurp(f.d / "r" / "report.md").find("| vof-coarse | 90.0 |"), std::string::npos);
+  const std::string pts = support::slurp(f.d / "r" / "plots" / "runtime_P1.dat");
+  EXPECT_NE(pts.find("\"vof-coarse\""), std::string::npos) << pts;
+  EXPECT_NE(pts.find("\"VOF\""), std::string::npos) << pts;
+}

@@ -101,3 +101,42 @@ TEST(FoamCase, EmptyCaseReportsEverythingMissingAndAbsentDirThrows) {
   EXPECT_GE(v.missing.size(), 7u);  // probes, 4 heights, surface, volume, log
   EXPECT_THROW(read_vof_case(d / "nope"), InputError);
 }
+
+// solverInfo (what v1912's function object writes, as in foamCases/damBreakObstacle): the steps,
+// the last time and the first p_rgh solve's iterations, a restart's file overriding the times
+// it covers; the cell count from polyMesh/owner's note; the log still gives the wall time.
+TEST(FoamCase, ReadsSolverInfoAndTheMeshCells) {
+  TempDir d;
+  auto c = d / "case";
+  const std::string head = "# Solver information\n# Time          \tp_rgh_solver    \tp_rgh_initial   \t"
+                           "p_rgh_final     \tp_rgh_iters     \tp_rgh_converged \n";
+  writeFile(c / "postProcessing/solverInfo/0/solverInfo.dat",
+            head + "0.00011999      \tGAMG\t1.0e+00\t1.7e-03\t1\ttrue\n"
+                   "0.000263965     \tGAMG\t1.5e-04\t4.2e-06\t2\ttrue\n"
+                   "0.000436705     \tGAMG\t9.1e-05\t1.6e-06\t9\ttrue\n");
+  writeFile(c / "postProcessing/solverInfo/0.0004/solverInfo.dat",
+            head + "0.0004\tGAMG\t1.0e-04\t1.0e-06\t4\ttrue\n0.0005\tGAMG\t1.0e-04\t1.0e-06\t3\tfalse\n");
+  writeFile(c / "constant/polyMesh/owner",
+            "FoamFile\n{\n    version     2.0;\n    format      binary;\n    class       labelList;\n"
+            "    note        \"nPoints:35876  nCells:32284  nFaces:100336  nInternalFaces:93368\";\n"
+            "    location    \"constant/polyMesh\";\n    object      owner;\n}\n100336\n(\x01\x02)\n");
+  writeFile(c / "log.interFoam", "Time = 0.0005\nExecutionTime = 3.25 s  ClockTime = 4 s\nTime = 0.0006\nEnd\n");
+  auto v = read_vof_case(c);
+  ASSERT_TRUE(v.steps.has_value());
+  EXPECT_EQ(*v.steps, 4);  // 0.00012, 0.00026 of the first file; 0.0004, 0.0005 of the restart
+  EXPECT_DOUBLE_EQ(*v.end_time, 0.0005);
+  EXPECT_DOUBLE_EQ(*v.p_rgh_iterations_mean, (1 + 2 + 4 + 3) / 4.0);
+  EXPECT_EQ(*v.p_rgh_iterations_max, 4);
+  ASSERT_TRUE(v.cells.has_value());
+  EXPECT_EQ(*v.cells, 32284);
+  EXPECT_DOUBLE_EQ(*v.wall_time_s, 4);
+  for (const auto& m : v.missing) EXPECT_EQ(m.find("solverInfo"), std::string::npos) << m;
+
+  writeFile(c / "postProcessing/solverInfo/0.0004/solverInfo.dat", head + "0.0004\tGAMG\t1.0e-04\t1.0e-06\n");
+  try {
+    read_vof_case(c);
+    ADD_FAILURE() << "a row without p_rgh_iters was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("solverInfo.dat:3"), std::string::npos) << e.what();
+  }
+}
