@@ -2,7 +2,7 @@
 # Usage: run_vs_error_test.sh BENCH_SCRIPT BIN_DIR
 # 1. --dry-run of both sets: every MPS scene variant loads, the plan has the runs of issue 6;
 # 2. bad arguments exit 2 and name the problem;
-# 3. --tabulate on a fake results file: the ratios and the target verdicts.
+# 3. --tabulate on a fake results file: the ratios, the target verdicts, the table.
 set -u
 script=$1; bin=$2
 . "$(dirname "$0")/../support/testlib.sh"
@@ -67,12 +67,9 @@ grep -q "at 0.04 m" "$d/tab.txt" && bad "a VOF run without its uniform MPS twin 
 [ -f "$d/fake.md" ] || bad "no fake.md"
 expect "$d/fake.md" "| uni-0.02 | 176 562 | 1000 | 400.0 | 410.0 | 800.0 | 500 | 450 k | 80.0 (120) | 20000 (0.440) | +78.0 % | +25 | 10.0 % | 1.0 → 2.0 (2.0) | ok |"
 expect "$d/fake.md" "| ovl-0.04+0.02-small | 60 000 (fine ≤ 25 000) | 1000 (+2100 fine) |"
-if command -v gnuplot >/dev/null; then
-    [ -s "$d/fake-pareto.png" ] || bad "gnuplot is there but no fake-pareto.png"
-    # the Pareto front of |P1 error| against wall: ovl 100 s 82 %, vof-0.04 200 s 25 %, vof-0.02 800 s 20 %
-    # (uni-0.02 at 400 s, 78 %, is dominated by vof-0.04)
-    [ "$(cut -d' ' -f1 "$d/fake/pareto-p1_peak_rel_error-front.dat" | tr '\n' ' ')" = "100.0 200.0 800.0 " ] ||
-        bad "Pareto front: $(tr '\n' ';' <"$d/fake/pareto-p1_peak_rel_error-front.dat")"
-fi
+# the plots are overmps-compare's (compare-all; its Pareto front: tests/compare, Plotter.*):
+# a results file without compare-all says there is none, and the bench draws none of its own
+expect "$d/fake.md" "(no plot: the runs were not compared together)"
+[ -e "$d/fake-pareto.png" ] && bad "the bench drew a plot of its own"
 [ $fail -eq 0 ] && echo "bench.runVsErrorScript: all checks passed"
 exit $fail

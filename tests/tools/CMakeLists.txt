@@ -1,0 +1,6 @@
+# The drivers on tools/runs.py (label tools): ./Allrun and bench/run-vs-error, run for real but
+# short (OpenFOAM needed: skipped without). About 1-2 min on 2 cores.
+add_test(NAME tools.drivers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drivers_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(tools.drivers PROPERTIES LABELS tools SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2
+                     ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
