@@ -137,25 +137,21 @@ void write_report(const std::filesystem::path& file, const json& m, const std::v
     if (criteria.empty()) o << "| (none) | | |\n";
   }
 
-  o << "\n## Pressure\n";
-  auto pn = probe_names(m, 'P');
-  if (pn.count("P1")) pressure_table(o, m, "P1");
-  images(o, plots, "pressure", "P1 ");
-  for (const auto& p : pn)
-    if (p != "P1") {
-      pressure_table(o, m, p);
-      images(o, plots, "pressure", p + " ");
-    }
-
-  o << "\n## Water height\n";
-  auto hn = probe_names(m, 'H');
-  if (hn.count("H2")) height_table(o, m, "H2");
-  images(o, plots, "height", "H2 ");
-  for (const auto& h : hn)
-    if (h != "H2") {
-      height_table(o, m, h);
-      images(o, plots, "height", h + " ");
-    }
+  // A section per kind of probe: the headline probe first, then the others, each with its plots.
+  auto section = [&](const char* title, char kind, const std::string& first, const std::string& what,
+                     void (*table)(std::ostream&, const json&, const std::string&)) {
+    o << "\n## " << title << "\n";
+    const auto names = probe_names(m, kind);
+    if (names.count(first)) table(o, m, first);
+    images(o, plots, what, first + " ");
+    for (const auto& n : names)
+      if (n != first) {
+        table(o, m, n);
+        images(o, plots, what, n + " ");
+      }
+  };
+  section("Pressure", 'P', "P1", "pressure", pressure_table);
+  section("Water height", 'H', "H2", "height", height_table);
 
   o << "\n## Free surface\n\nDistance from the MPS free-surface particles (fluid, `free_surface == 1`; fine level inside "
        "the overlap region) of the frame nearest each time to the VOF alpha = 0.5 isosurface; depth maps h(x, y) "

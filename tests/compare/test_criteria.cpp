@@ -62,15 +62,12 @@ TEST(Criteria, PassFailAndMissing) {
 TEST(Criteria, BadFilesNameFileLineAndKey) {
   TempDir d;
   writeFile(d / "bad1.yaml", "a.b: {max: 0.5}\nc.d: {maximum: 3}\n");
-  try {
-    read_criteria(d / "bad1.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 2);
-    std::string w = e.what();
-    EXPECT_NE(w.find("bad1.yaml:2"), std::string::npos) << w;
-    EXPECT_NE(w.find("c.d"), std::string::npos) << w;
-  }
+  const auto e = input_error_of([&] { read_criteria(d / "bad1.yaml"); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->line(), 2);
+  const std::string w = e->what();
+  EXPECT_NE(w.find("bad1.yaml:2"), std::string::npos) << w;
+  EXPECT_NE(w.find("c.d"), std::string::npos) << w;
   writeFile(d / "bad2.yaml", "a.b: {max: 0.5}\nx.y: {max: [1, 2\n");
   EXPECT_THROW(read_criteria(d / "bad2.yaml"), InputError);
   writeFile(d / "bad3.yaml", "a.b: 0.5\n");

@@ -1,17 +1,33 @@
 #pragma once
 // Fixture writers for the compare tests: every input is written into a fresh temp dir
 // (support::TempDir).
+#include <gtest/gtest.h>
+
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "box.hpp"
+#include "input_error.hpp"
 #include "support/support.hpp"
 
 namespace overmps::compare::testing {
 
 using support::TempDir;
 using support::writeFile;
+
+/// The InputError that `f` throws; empty, and a failure of the test, when it throws none.
+template <class F>
+std::optional<InputError> input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError thrown";
+  return std::nullopt;
+}
 
 struct FixtureParticle {
   Vec3 x;

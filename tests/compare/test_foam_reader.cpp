@@ -49,12 +49,9 @@ TEST(FoamProbes, RestartDirectoriesAreMergedLaterOverriding) {
 TEST(FoamProbes, BadNumberNamesLine) {
   TempDir d;
   writeFile(d / "p", probes_header() + "0.001 1.5 2.5\n0.002 x 4\n");
-  try {
-    read_foam_table(d / "p");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 6);
-  }
+  const auto e = input_error_of([&] { read_foam_table(d / "p"); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->line(), 6);
 }
 
 TEST(FoamCase, ReadsHeightsVolumeLogAndSurfaces) {
@@ -133,10 +130,7 @@ TEST(FoamCase, ReadsSolverInfoAndTheMeshCells) {
   for (const auto& m : v.missing) EXPECT_EQ(m.find("solverInfo"), std::string::npos) << m;
 
   writeFile(c / "postProcessing/solverInfo/0.0004/solverInfo.dat", head + "0.0004\tGAMG\t1.0e-04\t1.0e-06\n");
-  try {
-    read_vof_case(c);
-    ADD_FAILURE() << "a row without p_rgh_iters was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("solverInfo.dat:3"), std::string::npos) << e.what();
-  }
+  const auto e = input_error_of([&] { read_vof_case(c); });  // a row without p_rgh_iters
+  ASSERT_TRUE(e);
+  EXPECT_NE(std::string(e->what()).find("solverInfo.dat:3"), std::string::npos) << e->what();
 }

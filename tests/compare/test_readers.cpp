@@ -26,13 +26,10 @@ TEST(ProbesCsv, ReadsColumnsByNameWithUnevenTime) {
 TEST(ProbesCsv, MalformedRowNamesFileAndLine) {
   TempDir d;
   writeFile(d / "probes.csv", "time,P1\n0,1\n0.001,abc\n");
-  try {
-    read_probes_csv(d / "probes.csv");
-    FAIL() << "no exception";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(std::string(e.what()).find("probes.csv:3"), std::string::npos) << e.what();
-  }
+  const auto e = input_error_of([&] { read_probes_csv(d / "probes.csv"); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->line(), 3);
+  EXPECT_NE(std::string(e->what()).find("probes.csv:3"), std::string::npos) << e->what();
   writeFile(d / "short.csv", "time,P1,P2\n0,1,2\n0.001,1\n");
   EXPECT_THROW(read_probes_csv(d / "short.csv"), InputError);
   writeFile(d / "nohdr.csv", "t,P1\n0,1\n");
@@ -65,12 +62,9 @@ TEST(RunJson, ReadsSummaryAndScene) {
 TEST(RunJson, MalformedJsonNamesLine) {
   TempDir d;
   writeFile(d / "run.json", "{\n  \"status\": \"completed\",\n  \"steps\": ,\n}\n");
-  try {
-    read_run_info(d / "run.json");
-    FAIL() << "no exception";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3) << e.what();
-  }
+  const auto e = input_error_of([&] { read_run_info(d / "run.json"); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->line(), 3) << e->what();
 }
 
 TEST(ParticleFrames, PvdListsFramesAndVtuArraysAreRead) {
@@ -131,10 +125,7 @@ TEST(Experiment, SwapsH1AndH3AndReadsAllColumns) {
 TEST(Experiment, WrongColumnCountNamesLine) {
   TempDir d;
   writeFile(d / "exp.dat", "header\n0 1 2 3 4 5 6 7 8 9 10 11 12\n0.001 1 2 3\n");
-  try {
-    read_experiment(d / "exp.dat");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3);
-  }
+  const auto e = input_error_of([&] { read_experiment(d / "exp.dat"); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->line(), 3);
 }

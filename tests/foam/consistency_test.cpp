@@ -15,6 +15,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #ifndef OVERMPS_SOURCE_DIR
@@ -93,19 +94,15 @@ TEST_P(Consistency, FoamCaseEqualsMpsScene) {
   expectSame(get("waterMin"), yamlVec(scene["fluid"][0]["min"]), "water min");
   expectSame(get("waterMax"), yamlVec(scene["fluid"][0]["max"]), "water max");
 
-  const auto pressure = scene["probes"]["pressure"];
-  EXPECT_EQ(pressure.size(), 8u);
-  for (int i = 1; i <= 8; ++i) {
-    const std::string k = "P" + std::to_string(i);
-    ASSERT_TRUE(pressure[k]) << GetParam() << " has no " << k;
-    expectSame(get(k), yamlVec(pressure[k]), k);
-  }
-  const auto height = scene["probes"]["height"];
-  EXPECT_EQ(height.size(), 4u);
-  for (int i = 1; i <= 4; ++i) {
-    const std::string k = "H" + std::to_string(i);
-    ASSERT_TRUE(height[k]) << GetParam() << " has no " << k;
-    expectSame(get(k), yamlVec(height[k]), k);
+  // P1..P8 and H1..H4: as many as the foam case has, each at the same place.
+  for (const auto& [group, prefix, count] : {std::tuple{"pressure", "P", 8}, std::tuple{"height", "H", 4}}) {
+    const auto probes = scene["probes"][group];
+    EXPECT_EQ(probes.size(), std::size_t(count)) << group;
+    for (int i = 1; i <= count; ++i) {
+      const std::string k = prefix + std::to_string(i);
+      ASSERT_TRUE(probes[k]) << GetParam() << " has no " << k;
+      expectSame(get(k), yamlVec(probes[k]), k);
+    }
   }
 
   // physics
