@@ -118,22 +118,24 @@ def summary(report):
 
 
 def views(out, mps_dirs, vof):
-    """ParaView's standard views (tools/paraview-views, pvbatch under xvfb-run) when they are
-    there; otherwise a line saying how to get them."""
+    """The standard views (tools/paraview-views: plain VTK under xvfb-run) into out/views,
+    which overmps-compare then puts in the report; a line saying how when they cannot be."""
     script = os.path.join(ROOT, "tools", "paraview-views")
     if not os.path.isfile(script) or not mps_dirs:
         return
-    if not (shutil.which("pvbatch") and shutil.which("xvfb-run")):
-        print("Allrun: no ParaView views (pvbatch and xvfb-run not found; Debian: apt-get install "
-              "python3-paraview xvfb xauth)")
+    vtk = subprocess.run(["/usr/bin/python3", "-c", "import vtkmodules.vtkRenderingOpenGL2"],
+                         capture_output=True).returncode == 0
+    if not (shutil.which("xvfb-run") and vtk):
+        print("Allrun: no ParaView views in the report: apt-get install xvfb xauth (python3-vtk9 is "
+              "already there)")
         return
-    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1400x800x24", "pvbatch", script, "--mps", mps_dirs[0],
+    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1400x800x24", "/usr/bin/python3", script, "--mps", mps_dirs[0],
            "--out", os.path.join(out, "views")] + (["--vof", vof] if vof else [])
-    stamp(f"views: {' '.join(cmd)}")
+    stamp(f"views: {' '.join(runs.short(cmd))}")
     with open(os.path.join(out, "log.views"), "w") as f:
         rc = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=ROOT).returncode
     if rc:
-        print(f"Allrun: the ParaView views failed (exit {rc}); see {out}/log.views")
+        print(f"Allrun: the views failed (exit {rc}; {runs.shown(out)}/log.views); the report has none")
 
 
 def main(argv):
@@ -200,6 +202,7 @@ def main(argv):
         print("Allrun: no MPS run to compare")
         return 1
 
+    views(out, [d for d, _ in mps], vof)  # before the comparison, which puts them in the report
     log = os.path.join(out, "log.compare")
     vofs = [(vof, None)] if vof else []
     stamp(f"compare: {' '.join(runs.short(runs.compare_command(bins, mps, vofs, exp, out)))}")
@@ -208,7 +211,6 @@ def main(argv):
         print(f"Allrun: overmps-compare FAILED (exit {crc}); see {runs.shown(log)}")
         print(runs.tail(log, 15, "    "))
         status = 1
-    views(out, [d for d, _ in mps], vof)
 
     report = os.path.join(out, "report.md")
     if os.path.isfile(report):
