@@ -39,6 +39,7 @@ struct CompareOptions {
   double depth_cell = 0.04;
   MetricParams params;
   bool plots = true;
+  nlohmann::json provenance;  ///< of this invocation (metrics.json `provenance`); null: left out
 };
 
 struct MpsRun {
@@ -83,6 +84,7 @@ class Comparison {
   std::optional<VofCase> vof_;
   std::map<std::string, VofCase> vof_more_;  ///< by label
   std::optional<std::map<std::string, TimeSeries>> exp_;
+  std::string exp_sha256_;
   nlohmann::json metrics_;
   std::vector<PlotRef> plots_;
   struct DepthSet {
