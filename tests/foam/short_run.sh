@@ -106,7 +106,8 @@ s=$(ls "$pp"/freeSurface/*/*.vt[kp] 2>/dev/null | wc -l)
 f="$pp/solverInfo/0/solverInfo.dat"
 if [ -f "$f" ]; then
     col=$(awk '/^# Time/ { for (i = 2; i <= NF; i++) if ($i == "p_rgh_iters") print i - 1 }' "$f")
-    n=$(awk -v c="${col:-0}" '!/^#/ && NF { if (c > 0 && $c ~ /^[0-9]+$/) n++; else bad++ } END { print bad ? -1 : n + 0 }' "$f")
+    n=$(awk -v c="${col:-0}" '!/^#/ && NF { if (c > 0 && $c ~ /^[0-9]+$/) n++; else bad++ }
+                              END { print bad ? -1 : n + 0 }' "$f")
     [ "$n" -eq "$(grep -vc '^#' "$pp/probes/0/p")" ] && ok "solverInfo: $n rows with p_rgh_iters (column $col)" ||
         bad "solverInfo: $n rows with p_rgh_iters (column ${col:-none}), probes have $(grep -vc '^#' "$pp/probes/0/p")"
 else bad "no $f"; fi
@@ -115,8 +116,10 @@ else bad "no $f"; fi
 [ -f "$run/case.foam" ] && ok "case.foam" || bad "no case.foam"
 if [ -f "$run/freeSurface.pvd" ]; then
     listed=$(sed -n 's/.*timestep="\([^"]*\)".*file="\([^"]*\)".*/\1 \2/p' "$run/freeSurface.pvd")
-    want=$(cd "$run" && for d in postProcessing/freeSurface/*/; do ls "$d"*.vtp; done | awk -F/ '{ print $3, $0 }' | sort -g)
-    [ -n "$listed" ] && [ "$listed" = "$want" ] && ok "freeSurface.pvd: $(echo "$listed" | wc -l) surfaces in time order" ||
+    want=$(cd "$run" && for d in postProcessing/freeSurface/*/; do ls "$d"*.vtp; done |
+           awk -F/ '{ print $3, $0 }' | sort -g)
+    [ -n "$listed" ] && [ "$listed" = "$want" ] &&
+        ok "freeSurface.pvd: $(echo "$listed" | wc -l) surfaces in time order" ||
         bad "freeSurface.pvd lists '$listed', the case has '$want'"
     (cd "$run" && echo "$listed" | while read -r t file; do [ -f "$file" ] || exit 1; done) ||
         bad "freeSurface.pvd names a file that is not there"
@@ -127,7 +130,8 @@ else bad "no freeSurface.pvd"; fi
     ok "controlDict endTime 0.05 (foamDictionary -set)" || bad "controlDict endTime is not 0.05"
 if [ "$np" -eq 2 ]; then  # the default: decomposeParDict untouched, comments and all
     cmp -s "$case_src/system/decomposeParDict" "$run/system/decomposeParDict" &&
-        ok "decomposeParDict as written (np 2 is its value)" || bad "decomposeParDict rewritten though np 2 is its value"
+        ok "decomposeParDict as written (np 2 is its value)" ||
+        bad "decomposeParDict rewritten though np 2 is its value"
 fi
 
 # --- logs ---

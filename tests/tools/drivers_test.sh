@@ -27,7 +27,8 @@ OVERMPS_EXP_DATA="$tmp/no-such-experiment.dat" "$src/Allrun" --no-install --end-
     >"$tmp/allrun.log" 2>&1; rc=$?
 [ $rc -eq 0 ] && ok "Allrun --end-time 0.05 without the experiment: exit 0" ||
     { bad "Allrun exit $rc"; tail -30 "$tmp/allrun.log"; }
-grep -q '"status": "ok"' "$out/mps/kleefsman-uni-coarse/run.json" 2>/dev/null && ok "MPS run in mps/kleefsman-uni-coarse" ||
+grep -q '"status": "ok"' "$out/mps/kleefsman-uni-coarse/run.json" 2>/dev/null &&
+    ok "MPS run in mps/kleefsman-uni-coarse" ||
     bad "no finished MPS run in $out/mps/kleefsman-uni-coarse"
 [ -f "$out/vof/postProcessing/probes/0/p" ] && [ -f "$out/vof/case.foam" ] && ok "VOF case in vof/" ||
     bad "no VOF output in $out/vof"
@@ -35,8 +36,10 @@ for f in log.vof-Allrun log.compare mps/kleefsman-uni-coarse/log.overmps metrics
     [ -s "$out/$f" ] || bad "no $f"
 done
 grep -q "experiment: \*\*not available\*\* (file not found: \`$tmp/no-such-experiment.dat\`)" "$out/report.md" &&
-    ok "report.md: the experiment is missing, and where it was looked for" || bad "report.md does not say the experiment is missing"
-grep -q "^- VOF case: " "$out/report.md" && ok "report.md: compared with the VOF case" || bad "report.md names no VOF case"
+    ok "report.md: the experiment is missing, and where it was looked for" ||
+    bad "report.md does not say the experiment is missing"
+grep -q "^- VOF case: " "$out/report.md" && ok "report.md: compared with the VOF case" ||
+    bad "report.md names no VOF case"
 grep -q "^### P1" "$tmp/allrun.log" && ok "Allrun prints the P1 table" || bad "Allrun printed no P1 table"
 # a second run moves the first aside
 OVERMPS_EXP_DATA="$tmp/no-such-experiment.dat" "$src/Allrun" --no-install --end-time 0.01 --np 2 --schedule sequential \
@@ -52,7 +55,7 @@ exp=${OVERMPS_EXP_DATA:-$src/../shared/data/kleefsman/test_case_2_exp_data.dat}
     { bad "run-vs-error exit $rc"; tail -30 "$tmp/bench.log"; }
 json=$(ls "$tmp"/bench/*.json 2>/dev/null | head -1)
 if [ -n "$json" ]; then
-    python3 - "$json" "$exp" <<'PY' && ok "results: both runs measured and compared, compare-all written" || bad "results: see above"
+    python3 - "$json" "$exp" <<'PY' && ok "results: both runs measured and compared, in compare-all" || bad "results"
 import json, os, sys
 r = json.load(open(sys.argv[1])); have_exp = os.path.isfile(sys.argv[2]); bad = []
 for run in r["runs"]:
