@@ -1,8 +1,6 @@
 // The overmps-compare executable end to end on a small synthetic MPS run, VOF case and
 // experiment file: metrics.json, report.md, exit codes 0 / 1 / 2.
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -13,6 +11,7 @@
 
 using namespace overmps::compare::testing;
 using overmps::compare::base64;
+using support::slurp;
 namespace fs = std::filesystem;
 
 namespace {
@@ -82,7 +81,7 @@ struct Fixture {
   }
   int run_tool(const std::string& args, std::string* out = nullptr) {
     const int rc = support::runCommand(std::string(OVERMPS_COMPARE_EXE) + " " + args, d / "stdout.txt");
-    if (out) *out = support::slurp(d / "stdout.txt");
+    if (out) *out = slurp(d / "stdout.txt");
     return rc;
   }
   std::string common() const {
@@ -90,7 +89,7 @@ struct Fixture {
   }
 };
 
-nlohmann::json load(const fs::path& f) { return nlohmann::json::parse(support::slurp(f)); }
+nlohmann::json load(const fs::path& f) { return nlohmann::json::parse(slurp(f)); }
 
 }  // namespace
 
@@ -121,11 +120,9 @@ TEST(App, WritesMetricsReportAndPlots) {
   EXPECT_NEAR(s["whole"]["max"].get<double>(), 0.07, 1e-6);
   EXPECT_TRUE(s["depth"]["mean_abs_diff"].is_number());
   EXPECT_TRUE(fs::exists(f.d / "rep" / "report.md"));
-  std::ifstream rep(f.d / "rep" / "report.md");
-  std::stringstream ss;
-  ss << rep.rdbuf();
-  EXPECT_NE(ss.str().find("### P1"), std::string::npos);
-  EXPECT_NE(ss.str().find("plots/P1.png"), std::string::npos);
+  const std::string ss = slurp(f.d / "rep" / "report.md");
+  EXPECT_NE(ss.find("### P1"), std::string::npos);
+  EXPECT_NE(ss.find("plots/P1.png"), std::string::npos);
   EXPECT_TRUE(fs::exists(f.d / "rep" / "plots" / "P1_experiment.dat"));
   if (std::system("gnuplot --version >/dev/null 2>&1") == 0) {
     EXPECT_TRUE(fs::exists(f.d / "rep" / "plots" / "P1.png"));
@@ -169,10 +166,8 @@ TEST(App, MissingExperimentComparesAgainstVofOnly) {
   EXPECT_FALSE(m["inputs"]["experiment"]["available"].get<bool>());
   EXPECT_FALSE(m["runs"]["synthetic-ov"]["P1"].contains("vs_exp"));  // label = scene name
   EXPECT_TRUE(m["runs"]["synthetic-ov"]["P1"].contains("vs_vof"));
-  std::ifstream rep(f.d / "r" / "report.md");
-  std::stringstream ss;
-  ss << rep.rdbuf();
-  EXPECT_NE(ss.str().find("compared against VOF only"), std::string::npos);
+  const std::string ss = slurp(f.d / "r" / "report.md");
+  EXPECT_NE(ss.find("compared against VOF only"), std::string::npos);
 }
 
 // A second --vof (another cell size) is compared with the experiment and listed with the runs
@@ -191,8 +186,8 @@ TEST(App, FurtherVofCasesJoinTheRunTimeComparison) {
   EXPECT_FALSE(v["P1"].contains("vs_vof"));
   EXPECT_DOUBLE_EQ(v["wall_time_s"].get<double>(), 90);
   EXPECT_NEAR(m["runs"]["ov"]["P1"]["vs_vof"]["peak_time_error"].get<double>(), 0.01, 1.2e-3);  // still the first
-  EXPECT_NE(support::slurp(f.d / "r" / "report.md").find("| vof-coarse | 90.0 |"), std::string::npos);
-  const std::string pts = support::slurp(f.d / "r" / "plots" / "runtime_P1.dat");
+  EXPECT_NE(slurp(f.d / "r" / "report.md").find("| vof-coarse | 90.0 |"), std::string::npos);
+  const std::string pts = slurp(f.d / "r" / "plots" / "runtime_P1.dat");
   EXPECT_NE(pts.find("\"vof-coarse\""), std::string::npos) << pts;
   EXPECT_NE(pts.find("\"VOF\""), std::string::npos) << pts;
 }
@@ -208,10 +203,8 @@ TEST(App, ExperimentFileIsIdentifiedBySha256) {
   EXPECT_FALSE(e["sha256_matches"].get<bool>());
   EXPECT_EQ(e["sha256"].get<std::string>().size(), 64u);
   EXPECT_EQ(e["expected_sha256"], "427f4f3952b0dfccbf8c2687148fdc83b3b9579421805935f4e872a5bbe6403e");
-  std::ifstream rep(f.d / "r" / "report.md");
-  std::stringstream ss;
-  ss << rep.rdbuf();
-  EXPECT_NE(ss.str().find("differs from the published SPHERIC Test 2 series"), std::string::npos);
+  const std::string ss = slurp(f.d / "r" / "report.md");
+  EXPECT_NE(ss.find("differs from the published SPHERIC Test 2 series"), std::string::npos);
 
   // No --exp: OVERMPS_EXP_DATA is read; neither: the report names the source and both ways.
   const std::string noExp = "--mps " + f.run.string() + ":ov --vof " + f.vof.string() + " --no-plots --out ";
@@ -220,12 +213,10 @@ TEST(App, ExperimentFileIsIdentifiedBySha256) {
   EXPECT_TRUE(load(f.d / "env" / "metrics.json")["inputs"]["experiment"]["available"].get<bool>());
   ASSERT_EQ(std::system(("env -u OVERMPS_EXP_DATA " + std::string(OVERMPS_COMPARE_EXE) + " " + noExp +
                          (f.d / "none").string() + " >/dev/null 2>&1").c_str()), 0);
-  std::ifstream rep2(f.d / "none" / "report.md");
-  std::stringstream s2;
-  s2 << rep2.rdbuf();
-  EXPECT_NE(s2.str().find("spheric-sph.org/tests/test-02"), std::string::npos) << s2.str();
-  EXPECT_NE(s2.str().find("OVERMPS_EXP_DATA"), std::string::npos);
-  EXPECT_NE(s2.str().find("Kleefsman et al. 2005"), std::string::npos);
+  const std::string s2 = slurp(f.d / "none" / "report.md");
+  EXPECT_NE(s2.find("spheric-sph.org/tests/test-02"), std::string::npos) << s2;
+  EXPECT_NE(s2.find("OVERMPS_EXP_DATA"), std::string::npos);
+  EXPECT_NE(s2.find("Kleefsman et al. 2005"), std::string::npos);
 }
 
 // The published series, where this machine has it (../shared/data beside the repository).
@@ -254,10 +245,7 @@ TEST(App, VersionAndProvenance) {
   EXPECT_EQ(m["provenance"]["version"], OVERMPS_VERSION);
   EXPECT_NE(m["provenance"]["command"].get<std::string>().find("--no-plots"), std::string::npos);
   EXPECT_EQ(m["runs"]["ov"]["provenance"]["commit"], "feedc0ffee12");
-  std::ifstream rep(f.d / "r" / "report.md");
-  std::stringstream ss;
-  ss << rep.rdbuf();
-  const std::string r = ss.str();
+  const std::string r = slurp(f.d / "r" / "report.md");
   ASSERT_NE(r.find("## Provenance"), std::string::npos);
   EXPECT_NE(r.find("| MPS run `ov` | 0.0.7 | feedc0ffee12 | Release | GNU 12.2.0 | rig-3 | 2026-12-17T10:00:00Z |"),
             std::string::npos) << r.substr(r.find("## Provenance"));
@@ -266,12 +254,6 @@ TEST(App, VersionAndProvenance) {
 }
 
 namespace {
-std::string slurp_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 std::size_t count(const std::string& s, const std::string& what) {
   std::size_t n = 0;
   for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
@@ -304,14 +286,14 @@ TEST(App, HtmlReportIsSelfContained) {
              R"({"views": [{"time": 0.56, "mps_time": 0.56, "mps_png": "mps-0.56.png"}]})");
   std::string out;
   ASSERT_EQ(f.run_tool(f.common() + " --out " + (f.d / "rep").string(), &out), 0) << out;
-  const std::string md = slurp_file(f.d / "rep" / "report.md");
-  const std::string html = slurp_file(f.d / "rep" / "report.html");
+  const std::string md = slurp(f.d / "rep" / "report.md");
+  const std::string html = slurp(f.d / "rep" / "report.html");
   ASSERT_NE(md.find("## ParaView views"), std::string::npos);
   EXPECT_NE(md.find("](views/mps-0.56.png)"), std::string::npos);
   EXPECT_EQ(count(html, "<table>"), count(md, "\n|---"));
   EXPECT_EQ(count(html, "<img "), drawnImages(md, f.d / "rep"));
   EXPECT_EQ(count(html, "<img ") + count(html, "was not drawn]"), count(md, "!["));
-  EXPECT_NE(html.find("data:image/png;base64," + base64(slurp_file(f.d / "rep" / "views" / "mps-0.56.png"))),
+  EXPECT_NE(html.find("data:image/png;base64," + base64(slurp(f.d / "rep" / "views" / "mps-0.56.png"))),
             std::string::npos);
   EXPECT_NE(html.find("<h2>Provenance</h2>"), std::string::npos);
   // A views directory given but empty is bad input.
@@ -328,7 +310,7 @@ TEST(App, HtmlReportRendersInChromium) {
   Fixture f;
   std::string out;
   ASSERT_EQ(f.run_tool(f.common() + " --out " + (f.d / "rep").string(), &out), 0) << out;
-  const std::string md = slurp_file(f.d / "rep" / "report.md");
+  const std::string md = slurp(f.d / "rep" / "report.md");
   writeFile(f.d / "rep" / "harness.html",
              "<!DOCTYPE html><html><head><title>loading</title></head><body>"
              "<iframe id=\"r\" src=\"report.html\" width=\"1400\" height=\"900\"></iframe><script>"
@@ -346,8 +328,8 @@ TEST(App, HtmlReportRendersInChromium) {
                           " --allow-file-access-from-files --virtual-time-budget=20000 --dump-dom file://" +
                           (f.d / "rep" / "harness.html").string() + " >" + (f.d / "dom.html").string() + " 2>" +
                           (f.d / "chromium.log").string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp_file(f.d / "chromium.log");
-  const std::string dom = slurp_file(f.d / "dom.html");
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(f.d / "chromium.log");
+  const std::string dom = slurp(f.d / "dom.html");
   const std::size_t images = drawnImages(md, f.d / "rep");
   const std::string want = "tables=" + std::to_string(count(md, "\n|---")) + " images=" + std::to_string(images) +
                            " decoded=" + std::to_string(images);

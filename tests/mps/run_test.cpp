@@ -146,7 +146,7 @@ TEST(Cli, VersionAndRunJsonProvenance) {
   // The build's source tree: its HEAD when it is a git work tree (the commit of the build, when
   // nothing was committed since), else "unknown".
   const std::string head = "git -C " OVERMPS_SOURCE_DIR " rev-parse --short=12 HEAD";
-  if (std::system((head + " >" + (dir / "head").string() + " 2>/dev/null").c_str()) == 0) {
+  if (support::runCommand("(" + head + " 2>/dev/null)", dir / "head") == 0) {
     const std::string h = slurp(dir / "head").substr(0, 12);
     EXPECT_EQ(commit.substr(0, 12), h) << "rebuild after a commit: the binary is older than HEAD";
   } else {

@@ -71,8 +71,8 @@ TEST(VtkSeries, TimeValueAndChosenKindsArraysAndPrecision) {
   Particles p;
   for (int i = 0; i < 30; ++i) p.add(Vec3(0.01 * i, 0.5, 0.1 + 1e-9 * i), Kind(i % 3), Vec3(i, 0, 0));
   for (int i = 0; i < 30; ++i) p.p[i] = 100.0 * i;
-  const fs::path dir = fs::temp_directory_path() / ("overmps_vtk_opt_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const support::TempDir scratch("overmps_vtk_opt");
+  const fs::path dir = scratch / "series";
   auto read = [&](const VtkOptions& o, double t) {
     fs::remove_all(dir);
     VtkSeries(dir, o).write(t, {&p});
@@ -103,5 +103,4 @@ TEST(VtkSeries, TimeValueAndChosenKindsArraysAndPrecision) {
   EXPECT_NE(h->GetPointData()->GetArray("level"), nullptr);
   EXPECT_EQ(h->GetPointData()->GetArray("velocity"), nullptr);
   EXPECT_EQ(h->GetPointData()->GetArray("pressure")->GetTuple1(0), 100.0);
-  fs::remove_all(dir);
 }
