@@ -5,10 +5,7 @@
 #include <random>
 
 #include "overlap/CoveredLength.hpp"
-#include "overlap/ImaginaryCells.hpp"
-#include "overlap/PaperBand.hpp"
 #include "scene/SceneLoader.hpp"
-#include "sim/Factory.hpp"
 #include "sim/Simulation.hpp"
 
 using namespace overmps;
@@ -50,12 +47,10 @@ TEST(CoveredLength, EqualsTheDirectOverlapFormula) {
 }
 
 // The coarse particles of an overlapping run equal, bit for bit, those of the same scene
-// run without `overlap:` (fixed thread count): fine particles never act on coarse ones, with
-// either band.
-class CoarseUntouched : public ::testing::TestWithParam<const char*> {};
-TEST_P(CoarseUntouched, ByTheFineLevel) {
+// run without `overlap:` (fixed thread count): fine particles never act on coarse ones.
+TEST(Overlap, CoarseLevelIsUntouchedByTheFineOne) {
   const std::string base = std::string(OVERMPS_CASES) + "/hydrostatic-overlap.yaml";
-  Scene withFine = loadScene(base, {"time.end=0.05", std::string("overlap.band=") + GetParam()});
+  Scene withFine = loadScene(base, {"time.end=0.05"});
   Scene alone = withFine;
   alone.overlap.reset();
   Simulation a(withFine), b(alone);
@@ -76,78 +71,3 @@ TEST_P(CoarseUntouched, ByTheFineLevel) {
   }
   EXPECT_GT(a.fine()->particles().count(Kind::Fluid), 0u);
 }
-INSTANTIATE_TEST_SUITE_P(Overlap, CoarseUntouched, ::testing::Values("buffer", "paper"));
-
-namespace {
-/// Still water (hydrostatic-overlap.yaml, band paper) with a linear pressure p = rho g (1 - z)
-/// on every coarse and fine particle (positive everywhere, so that the coarse samples, moved
-/// hydrostatically, read it exactly), the coarse level sampled at the imaginary cells and the
-/// band's surface flags set, as the fine step has them before its PPE.
-struct PaperBandSetUp {
-  Scene scene;
-  std::unique_ptr<Level> coarse, fine;
-  std::unique_ptr<ImaginaryCells> cells;
-  static double exact(const Vec3& x) { return 1000.0 * 9.8 * (1.0 - x.z()); }
-  explicit PaperBandSetUp(const std::string& virtual_neighbour) {
-    scene = loadScene(std::string(OVERMPS_CASES) + "/hydrostatic-overlap.yaml",
-                      {"overlap.band=paper", "overlap.virtual_neighbour=" + virtual_neighbour});
-    coarse = makeLevel(scene, scene.spacing, std::nullopt);
-    coarse->prepare();
-    for (std::size_t i = 0; i < coarse->particles().size(); ++i)
-      coarse->particles().p[i] = exact(coarse->particles().pos[i]);
-    Box clip = scene.overlap->region;
-    clip.min.array() -= 3 * scene.overlap->spacing;
-    clip.max.array() += 3 * scene.overlap->spacing;
-    fine = makeLevel(scene, scene.overlap->spacing, clip);
-    auto& f = fine->particles();
-    std::vector<std::uint8_t> outside(f.size(), 0);
-    for (std::size_t i = 0; i < f.size(); ++i)
-      outside[i] = f.kind[i] == Kind::Fluid && !scene.overlap->region.contains(f.pos[i]);
-    f.erase(outside);
-    fine->prepare();
-    for (std::size_t i = 0; i < f.size(); ++i) f.p[i] = exact(f.pos[i]);
-    cells = std::make_unique<ImaginaryCells>(scene, *coarse);
-    cells->sampleCoarse(1);
-  }
-};
-}  // namespace
-
-// Eq. (16) with the virtual neighbour at the centroid of the missing part of the kernel: the
-// corrected Laplacian sum_j (p_j - p_i) W_ij + (n0 - n_i)(p_virtual - p_i) of a linear pressure
-// vanishes for every cut band particle (sum_j r_ij W_ij + (n0 - n_i) delta = 0), while the
-// uncorrected sum does not. At the cell centre (the paper's choice) it does not vanish: a
-// particle on the lattice sits at its cell's centre, so p_cell = p_i and (16) adds nothing
-// (measured: the largest residual 1.12 (n0 - n_i) rho g l_f, as uncorrected; centroid 4e-14).
-TEST(PaperBand, VirtualNeighbourAtTheCentroidMakesTheLaplacianExactForALinearPressure) {
-  for (const char* where : {"centroid", "cell"}) {
-    SCOPED_TRACE(where);
-    PaperBandSetUp s(where);
-    PaperBand band(*s.cells, true, std::string(where) == "centroid");
-    band.afterSurface(*s.fine);
-    std::vector<double> weight, pv;
-    ASSERT_TRUE(band.ppeCorrection(*s.fine, weight, pv));
-    const auto& p = s.fine->particles();
-    const auto& c = s.fine->constants();
-    std::size_t cut = 0;
-    double worst = 0, uncorrected = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (weight[i] < 0.1 * c.n0_lap) continue;  // neighbourhood cut by a truncated face
-      ++cut;
-      EXPECT_GE(s.cells->cellOf(p.pos[i]), 0) << "corrected outside the imaginary cells";
-      double lap = 0;
-      for (auto j : s.fine->neighbors().of(i)) lap += (p.p[j] - p.p[i]) * c.w_lap((p.pos[j] - p.pos[i]).norm());
-      const double corrected = lap + weight[i] * (pv[i] - p.p[i]);
-      // The scale: the missing weight times the pressure change over a fine spacing.
-      const double scale = weight[i] * 1000.0 * 9.8 * c.l0;
-      worst = std::max(worst, std::abs(corrected) / scale);
-      uncorrected = std::max(uncorrected, std::abs(lap) / scale);
-    }
-    EXPECT_GT(cut, 100u);
-    EXPECT_GT(uncorrected, 0.3);  // the top face's particles miss the water above them
-    if (std::string(where) == "centroid")
-      EXPECT_LT(worst, 1e-9);
-    else
-      EXPECT_GT(worst, 0.05);
-  }
-}
-

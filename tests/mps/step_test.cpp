@@ -84,11 +84,10 @@ TEST(StepFailure, TheRunGoesOnAsIfTheStepHadNotBeenTried) {
         << "level " << l;
   }
   const RunStats &s = tried.stats(), &r = straight.stats();
-  const OverlapStats &so = tried.overlap()->stats(), &ro = straight.overlap()->stats();
   EXPECT_EQ(s.steps, r.steps);
-  EXPECT_EQ(so.births, ro.births);
-  EXPECT_EQ(so.removals, ro.removals);
-  EXPECT_EQ(so.substeps, ro.substeps);
+  EXPECT_EQ(s.births, r.births);
+  EXPECT_EQ(s.removals, r.removals);
+  EXPECT_EQ(s.fine_substeps, r.fine_substeps);
   EXPECT_EQ(s.max_speed, r.max_speed);
   EXPECT_EQ(s.particle_steps, r.particle_steps);
   EXPECT_EQ(s.first_through_time, r.first_through_time);

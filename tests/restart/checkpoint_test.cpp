@@ -164,8 +164,7 @@ TEST_P(Restart, RepeatsTheContinuousRunBitForBit) {
   CheckpointWriter w;
   b.save(w);
   w.save(dir / "checkpoint.bin");
-  const long birthsBefore = b.overlap() ? b.overlap()->stats().births : 0;
-  const long removalsBefore = b.overlap() ? b.overlap()->stats().removals : 0;
+  const long birthsBefore = b.stats().births, removalsBefore = b.stats().removals;
 
   Simulation c(scene);
   CheckpointReader r(dir / "checkpoint.bin");
@@ -181,14 +180,14 @@ TEST_P(Restart, RepeatsTheContinuousRunBitForBit) {
   ASSERT_EQ(a.fine() != nullptr, c.fine() != nullptr);
   if (a.fine()) {
     expectSameParticles(a.fine()->particles(), c.fine()->particles(), "fine");
-    EXPECT_EQ(c.overlap()->stats().births, a.overlap()->stats().births);
-    EXPECT_EQ(c.overlap()->stats().removals, a.overlap()->stats().removals);
-    EXPECT_EQ(c.overlap()->stats().history.size(), a.overlap()->stats().history.size());
+    EXPECT_EQ(c.stats().births, a.stats().births);
+    EXPECT_EQ(c.stats().removals, a.stats().removals);
+    EXPECT_EQ(c.stats().history.size(), a.stats().history.size());
   }
   if (births) {
     EXPECT_GT(birthsBefore, 0) << "births before the restart";
-    EXPECT_GT(a.overlap()->stats().births, birthsBefore) << "births after the restart";
-    EXPECT_GT(a.overlap()->stats().removals, removalsBefore) << "removals after the restart";
+    EXPECT_GT(a.stats().births, birthsBefore) << "births after the restart";
+    EXPECT_GT(a.stats().removals, removalsBefore) << "removals after the restart";
   }
 }
 

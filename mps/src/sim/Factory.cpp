@@ -27,12 +27,4 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
                                  levelBounds(scene, spacing), std::move(ppe), std::move(surface));
 }
 
-std::unique_ptr<OverlapStepper> makeOverlap(const Scene& scene, const Level& coarse) {
-  Box clip = scene.overlap->region;
-  const double pad = scene.numerics.wall_layers * scene.overlap->spacing;
-  clip.min.array() -= pad;
-  clip.max.array() += pad;
-  return std::make_unique<OverlapStepper>(scene, coarse, makeLevel(scene, scene.overlap->spacing, clip));
-}
-
 }  // namespace overmps

@@ -2,17 +2,12 @@
 #include <memory>
 
 #include "level/Level.hpp"
-#include "overlap/OverlapStepper.hpp"
 #include "scene/Scene.hpp"
 
 namespace overmps {
 
 /// Wires a level from the scene: its particles, the PPE and surface strategies.
 std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::optional<Box>& clip);
-
-/// Wires the overlap of a scene with one: the fine level (walls and dummies a few layers
-/// beyond the region, fluid only inside it) and its stepper.
-std::unique_ptr<OverlapStepper> makeOverlap(const Scene& scene, const Level& coarse);
 
 /// The box a level's cell list covers: the tank with its wall layers.
 Box levelBounds(const Scene& scene, double spacing);

@@ -11,8 +11,8 @@
 #include "output/Checkpoint.hpp"
 #include "output/ProbeCsv.hpp"
 #include "output/VtkSeries.hpp"
+#include "scene/SceneJson.hpp"
 #include "sim/Factory.hpp"
-#include "sim/RunSummary.hpp"
 
 namespace overmps {
 
@@ -24,13 +24,57 @@ Simulation::Simulation(const Scene& scene)
   coarse_->prepare();
   initial_fluid_ = coarse_->particles().count(Kind::Fluid);
   initial_volume_ = double(initial_fluid_) * std::pow(scene.spacing, 3);
-  if (scene.overlap) overlap_ = makeOverlap(scene, *coarse_);
+  if (scene.overlap) {
+    // Fine walls and dummies a few layers beyond the region, fine fluid only inside it.
+    Box clip = scene.overlap->region;
+    const double pad = scene.numerics.wall_layers * scene.overlap->spacing;
+    clip.min.array() -= pad;
+    clip.max.array() += pad;
+    fine_ = makeLevel(scene, scene.overlap->spacing, clip);
+    coupling_ = std::make_unique<OverlapCoupling>(scene, *coarse_);
+    coupling_->removal(*fine_);
+    fine_->setHooks(coupling_.get());
+    coupling_->sampleCoarse(1);
+    fine_->prepare();
+    stats_.fine_fluid_max = stats_.fine_fluid_initial = fine_->particles().count(Kind::Fluid);
+  }
 }
 
 std::vector<const Level*> Simulation::levels() const {
   std::vector<const Level*> l{coarse_.get()};
-  if (overlap_) l.push_back(&overlap_->fine());
+  if (fine_) l.push_back(fine_.get());
   return l;
+}
+
+double Simulation::volumeDrift() const {
+  if (!fine_) return 0.0;
+  const double vc = coupling_->coarseVolumeInRegion();
+  const double vf = double(fine_->particles().count(Kind::Fluid)) * std::pow(scene_.overlap->spacing, 3);
+  return vc > 0 ? (vf - vc) / vc : 0.0;
+}
+
+/// The fine level over one coarse step: as many sub-steps as its own Courant limit needs,
+/// with the coarse values at the imaginary cells interpolated linearly in time between the
+/// start and the end of the coarse step. Before each sub-step, births; after it, removals.
+bool Simulation::stepFine(double dt) {
+  const double lf = scene_.overlap->spacing;
+  const double umax = fine_->maxFluidSpeed();
+  const double cap = scene_.overlap->max_dt > 0 ? scene_.overlap->max_dt : scene_.max_dt * lf / scene_.spacing;
+  double dtf = std::min(dt, cap);
+  if (umax > 0) dtf = std::min(dtf, scene_.courant * lf / umax);
+  const int sub = std::max(1, int(std::ceil(dt / dtf - 1e-9)));
+  for (int k = 1; k <= sub; ++k) {
+    coupling_->setTheta(double(k) / sub);
+    const int born = coupling_->birth(*fine_);
+    stats_.births += born;
+    if (born > 0) fine_->rebuildNeighbors();
+    fine_->step(dt / sub);
+    stats_.removals += coupling_->removal(*fine_);
+    ++stats_.fine_substeps;
+    stats_.particle_steps += double(fine_->particles().size());
+    if (!(fine_->maxFluidSpeed() <= scene_.numerics.max_speed)) return false;
+  }
+  return true;
 }
 
 Simulation::~Simulation() = default;
@@ -53,15 +97,14 @@ bool Simulation::step(double dt) {
   before_->clear();
   saveStepState(*before_);
   failure_ = Failure{};
+  if (fine_) coupling_->keepStart();  // the values sampled at the end of the last step are the start's
   const auto st = coarse_->step(dt);
   double umax = coarse_->maxFluidSpeed();
   bool ok = umax <= scene_.numerics.max_speed;
-  double fineSteps = 0;
-  if (ok && overlap_) {
-    const auto a = overlap_->advance(dt);
-    ok = a.ok;
-    fineSteps = a.particle_steps;
-    umax = std::max(umax, overlap_->fine().maxFluidSpeed());
+  if (ok && fine_) {
+    coupling_->sampleCoarse(1);
+    ok = stepFine(dt);
+    umax = std::max(umax, fine_->maxFluidSpeed());
   }
   std::string reason = ok ? "" : std::isfinite(umax) ? "speed" : "nan";
   const Strays strays_now = ok ? strays() : Strays{};
@@ -90,9 +133,18 @@ bool Simulation::step(double dt) {
   recordExtremes(umax, strays_now);
   if (strays_now.through_walls + strays_now.over_rim > 0) removeLeavers();
   stats_.collisions += st.collisions;
-  stats_.particle_steps += fineSteps;
   stats_.particle_steps += double(coarse_->particles().size());
-  if (overlap_) overlap_->record(time_, initial_volume_);
+  if (fine_) {
+    const auto nf = fine_->particles().count(Kind::Fluid);
+    stats_.fine_fluid_max = std::max(stats_.fine_fluid_max, nf);
+    const double drift = volumeDrift();
+    // While only a trickle has entered the region the ratio means little: the maximum is
+    // taken once the region holds 5 % of the water.
+    if (coupling_->coarseVolumeInRegion() > 0.05 * initial_volume_)
+      stats_.volume_drift_max = std::max(stats_.volume_drift_max, std::abs(drift));
+    if (stats_.history.empty() || time_ >= stats_.history.back()[0] + 0.01 - 1e-12)
+      stats_.history.push_back({time_, double(nf), double(stats_.births), double(stats_.removals), drift});
+  }
   return true;
 }
 
@@ -148,7 +200,7 @@ Strays Simulation::strays() const {
 
 /// Removes the coarse fluid particles beyond the wall layers, counting them by the way they
 /// left: over the rim of an open tank, or through a wall. Either would fall outside for ever.
-/// (A fine particle there is outside the region: the overlap removes it.)
+/// (A fine particle there is outside the region: the coupling removes it.)
 void Simulation::removeLeavers() {
   auto& p = coarse_->particles();
   Box shell = scene_.tank;
@@ -180,6 +232,98 @@ void Simulation::recordExtremes(double umax, const Strays& s) {
   stats_.max_penetrations = std::max(stats_.max_penetrations, s.in_walls + s.through_walls);
   stats_.max_above_roof = std::max(stats_.max_above_roof, s.above_roof);
   stats_.max_penetration_depth = std::max(stats_.max_penetration_depth, s.depth);
+}
+
+nlohmann::ordered_json Simulation::summary(const std::string& status, double wall_s, double cpu_s,
+                                           double end_time) const {
+  const auto& p = coarse_->particles();
+  const double l3 = std::pow(scene_.spacing, 3);
+  const std::size_t fluid = p.count(Kind::Fluid);
+  nlohmann::ordered_json j;
+  j["status"] = status;
+  if (!provenance_.is_null()) j["provenance"] = provenance_;
+  j["end_time"] = time_;
+  j["requested_end_time"] = end_time;
+  j["steps"] = stats_.steps;
+  j["wall_time_s"] = wall_s;
+  j["cpu_time_s"] = cpu_s;
+  j["threads"] = omp_get_max_threads();
+  j["particles"] = {{"fluid", fluid},
+                    {"wall", p.count(Kind::Wall)},
+                    {"dummy", p.count(Kind::Dummy)},
+                    {"total", p.size()}};
+  j["particle_steps_per_s"] = wall_s > 0 ? stats_.particle_steps / wall_s : 0.0;
+  j["ppe_iterations"] = {{"mean", stats_.steps ? double(stats_.ppe_iterations_sum) / stats_.steps : 0.0},
+                         {"max", stats_.ppe_iterations_max},
+                         {"unconverged_steps", stats_.ppe_unconverged}};
+  j["dt"] = {{"min", stats_.steps ? stats_.dt_min : 0.0}, {"max", stats_.dt_max}};
+  // in still water: the largest spurious speed; a diverged run's includes the step undone
+  j["max_speed"] = std::max(stats_.max_speed, failure_.max_speed);
+  j["max_speed_time"] = stats_.max_speed_time;
+  j["max_pressure"] = stats_.max_pressure;  // of any fluid particle
+  j["max_pressure_time"] = stats_.max_pressure_time;
+  j["collisions"] = stats_.collisions;
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid && scene_.tank.contains(p.pos[i])) ++inside;
+  j["fluid_volume"] = {{"initial", initial_volume_},
+                       {"final", double(inside) * l3},
+                       {"final_all", double(fluid) * l3}};
+  if (!failure_.reason.empty()) j["diverged"] = {{"reason", failure_.reason}, {"time", time_}};
+  const Strays s = strays();
+  j["penetrations"] = {{"final", s.in_walls + s.through_walls},
+                       {"max", stats_.max_penetrations},
+                       {"max_depth", stats_.max_penetration_depth}};
+  j["above_roof"] = s.above_roof;
+  // Where the water is: coarse particles beyond the wall layers are removed and counted
+  // (fluid.final == fluid.initial - over_rim - through_walls); fine particles that leave the
+  // region are removed, the coarse level holding that water.
+  j["lost"] = {{"fluid", {{"initial", initial_fluid_}, {"final", fluid}}},
+               {"over_rim", stats_.over_rim},
+               {"through_walls", stats_.through_walls},
+               {"in_walls", {{"final", s.in_walls}, {"max", stats_.max_penetrations}}},
+               {"above_roof", {{"final", s.above_roof}, {"max", stats_.max_above_roof}}},
+               {"fine_removed", stats_.removals}};
+  // The first particle through a wall; in a run that stopped for it, maybe in the step undone.
+  const bool before = stats_.first_through_time >= 0;
+  if (before || failure_.through_time >= 0) {
+    const Vec3& x = before ? stats_.first_through_at : failure_.through_at;
+    j["lost"]["first_through_wall"] = {{"time", before ? stats_.first_through_time : failure_.through_time},
+                                       {"where", {x.x(), x.y(), x.z()}}};
+  }
+  const auto& t = coarse_->times();
+  j["phase_times_s"] = {{"explicit", t.explicit_s},
+                        {"neighbors", t.neighbors_s},
+                        {"density_surface", t.density_surface_s},
+                        {"ppe_assembly", t.ppe_assembly_s},
+                        {"ppe_solve", t.ppe_solve_s},
+                        {"correction", t.correction_s}};
+  if (fine_) {
+    const auto& f = fine_->particles();
+    auto hist = nlohmann::ordered_json::array();
+    for (const auto& h : stats_.history) hist.push_back({h[0], h[1], h[2], h[3], h[4]});
+    j["overlap"] = {
+        {"spacing", scene_.overlap->spacing},
+        {"imaginary_cells", coupling_->cells()},
+        {"inflow_cells", coupling_->inflowCells()},
+        {"fine_particles", {{"fluid_initial", stats_.fine_fluid_initial},
+                            {"fluid_max", stats_.fine_fluid_max},
+                            {"fluid_final", f.count(Kind::Fluid)},
+                            {"wall", f.count(Kind::Wall)},
+                            {"dummy", f.count(Kind::Dummy)}}},
+        {"births", stats_.births},
+        {"removals", stats_.removals},
+        {"fine_substeps", stats_.fine_substeps},
+        {"volume_drift", {{"final", volumeDrift()}, {"max_abs", stats_.volume_drift_max}}},
+        {"history_columns", {"time", "fine_fluid", "births", "removals", "volume_drift"}},
+        {"history", hist}};
+    const auto& ft = fine_->times();
+    j["phase_times_s"]["fine"] = {{"explicit", ft.explicit_s},         {"neighbors", ft.neighbors_s},
+                                  {"density_surface", ft.density_surface_s}, {"ppe_assembly", ft.ppe_assembly_s},
+                                  {"ppe_solve", ft.ppe_solve_s},       {"correction", ft.correction_s}};
+  }
+  j["scene"] = sceneToJson(scene_);
+  return j;
 }
 
 Simulation::Outcome Simulation::run(const std::filesystem::path& out, double end_time,
@@ -214,7 +358,7 @@ Simulation::Outcome Simulation::run(const std::filesystem::path& out, double end
     next_output_ += scene_.vtk_interval;
   };
   auto writeSummary = [&](const std::string& status) {
-    writeFileAtomically(out / "run.json", runSummary(*this, status, wall(), cpu(), end_time).dump(2) + "\n");
+    writeFileAtomically(out / "run.json", summary(status, wall(), cpu(), end_time).dump(2) + "\n");
   };
   long checkpointStep = stats_.steps;
   double checkpointWall = wall();

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "level/Level.hpp"
-#include "overlap/OverlapStepper.hpp"
+#include "overlap/OverlapCoupling.hpp"
 #include "probes/ProbeSampler.hpp"
 #include "scene/Scene.hpp"
 
@@ -37,8 +37,7 @@ struct Strays {
   Vec3 through_at = Vec3::Zero();  ///< where the first particle through a wall is
 };
 
-/// Figures of a run, summed over its steps; written into run.json (the fine level's are the
-/// OverlapStepper's).
+/// Figures of a run, summed over its steps; written into run.json.
 struct RunStats {
   long steps = 0;
   long ppe_iterations_sum = 0;
@@ -58,6 +57,12 @@ struct RunStats {
   double max_speed_time = 0;
   double max_pressure = 0, max_pressure_time = 0;  // over fluid particles of every level
   double particle_steps = 0;  // sum over steps of all particles of the levels
+  // Fine level (overlap) only:
+  long fine_substeps = 0;
+  long births = 0, removals = 0;
+  std::size_t fine_fluid_max = 0, fine_fluid_initial = 0;
+  double volume_drift_max = 0;  // max |V_fine - V_coarse,region| / V_coarse,region
+  std::vector<std::array<double, 5>> history;  // t, fine fluid, births, removals, drift
   void save(CheckpointWriter& w) const;
   void load(CheckpointReader& r);
 };
@@ -105,13 +110,12 @@ class Simulation {
               const std::function<void(const Progress&)>& progress);
   /// Written into run.json as `provenance` (what built the program, host, date, command line).
   void setProvenance(nlohmann::ordered_json p) { provenance_ = std::move(p); }
-  const nlohmann::ordered_json& provenance() const { return provenance_; }
   /// Asked after every step; true: run() writes a checkpoint and run.json with status
   /// "interrupted" and returns Outcome::Interrupted.
   void setStopRequest(std::function<bool()> stop) { stop_ = std::move(stop); }
 
-  /// Everything the next steps depend on: time, next output time, stats, the coarse level,
-  /// the overlap. load() expects a simulation built from the same scene (checked).
+  /// Everything the next steps depend on: time, next output time, stats, both levels, the
+  /// coupling. load() expects a simulation built from the same scene (checked).
   void save(CheckpointWriter& w) const;
   void load(CheckpointReader& r);
   /// save() and the outputs' state into a checkpoint file (atomically).
@@ -122,34 +126,33 @@ class Simulation {
   const OutputState& restore(const std::filesystem::path& dir);
 
   double time() const { return time_; }
-  const Scene& scene() const { return scene_; }
   const Level& coarse() const { return *coarse_; }
   Level& coarse() { return *coarse_; }
-  /// The overlap (null without one) and its fine level.
-  const OverlapStepper* overlap() const { return overlap_.get(); }
-  const Level* fine() const { return overlap_ ? &overlap_->fine() : nullptr; }
-  /// The coarse level and, with an overlap, the fine one.
-  std::vector<const Level*> levels() const;
+  const Level* fine() const { return fine_.get(); }
+  /// Fine water volume against the coarse water volume in the region: (V_f - V_c) / V_c.
+  double volumeDrift() const;
   const RunStats& stats() const { return stats_; }
-  /// Coarse fluid particles and their volume at t = 0.
-  std::size_t initialFluid() const { return initial_fluid_; }
-  double initialVolume() const { return initial_volume_; }
   /// Fluid particles now out of their place (in a wall or obstacle, beyond the walls, above
   /// the roof), by place.
   Strays strays() const;
 
  private:
+  nlohmann::ordered_json summary(const std::string& status, double wall_s, double cpu_s,
+                                 double end_time) const;
   Scene scene_;
   std::unique_ptr<Level> coarse_;
-  std::unique_ptr<OverlapStepper> overlap_;
+  std::unique_ptr<Level> fine_;
+  std::unique_ptr<OverlapCoupling> coupling_;
   ProbeSampler probes_;
+  bool stepFine(double dt);
+  std::vector<const Level*> levels() const;
   double time_ = 0;
   double next_output_ = 0;
   RunStats stats_;
   Failure failure_;
   void recordExtremes(double umax, const Strays& now);
   void removeLeavers();
-  /// What a step changes (the run's figures, the levels, the overlap), as a checkpoint holds
+  /// What a step changes (the run's figures, the levels, the coupling), as a checkpoint holds
   /// it: step() keeps it in before_ and loads it back when the step fails.
   void saveStepState(CheckpointWriter& w) const;
   void loadStepState(CheckpointReader& r);

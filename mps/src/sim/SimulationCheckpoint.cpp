@@ -8,7 +8,7 @@
 namespace overmps {
 
 // A field added to RunStats must be saved and loaded below (and checkpoint::kVersion raised).
-static_assert(sizeof(RunStats) == 168, "RunStats changed: update RunStats::save/load");
+static_assert(sizeof(RunStats) == 240, "RunStats changed: update RunStats::save/load");
 
 void RunStats::save(CheckpointWriter& w) const {
   w.tag("STAT");
@@ -31,7 +31,14 @@ void RunStats::save(CheckpointWriter& w) const {
   w.put(max_speed_time);
   w.put(max_pressure);
   w.put(max_pressure_time);
+  w.put(fine_fluid_initial);
   w.put(particle_steps);
+  w.put(fine_substeps);
+  w.put(births);
+  w.put(removals);
+  w.put(fine_fluid_max);
+  w.put(volume_drift_max);
+  w.put(history);
 }
 
 void RunStats::load(CheckpointReader& r) {
@@ -55,7 +62,14 @@ void RunStats::load(CheckpointReader& r) {
   r.get(max_speed_time);
   r.get(max_pressure);
   r.get(max_pressure_time);
+  r.get(fine_fluid_initial);
   r.get(particle_steps);
+  r.get(fine_substeps);
+  r.get(births);
+  r.get(removals);
+  r.get(fine_fluid_max);
+  r.get(volume_drift_max);
+  r.get(history);
 }
 
 void Simulation::save(CheckpointWriter& w) const {
@@ -71,8 +85,11 @@ void Simulation::save(CheckpointWriter& w) const {
 void Simulation::saveStepState(CheckpointWriter& w) const {
   stats_.save(w);
   coarse_->save(w);
-  w.put(std::uint8_t(overlap_ != nullptr));
-  if (overlap_) overlap_->save(w);
+  w.put(std::uint8_t(fine_ != nullptr));
+  if (fine_) {
+    fine_->save(w);
+    coupling_->save(w);
+  }
 }
 
 void Simulation::loadStepState(CheckpointReader& r) {
@@ -80,8 +97,11 @@ void Simulation::loadStepState(CheckpointReader& r) {
   coarse_->load(r);
   std::uint8_t fine;
   r.get(fine);
-  r.require(bool(fine) == bool(overlap_), "overlap levels differ");
-  if (overlap_) overlap_->load(r);
+  r.require(bool(fine) == bool(fine_), "overlap levels differ");
+  if (fine_) {
+    fine_->load(r);
+    coupling_->load(r);
+  }
 }
 
 void Simulation::load(CheckpointReader& r) {
