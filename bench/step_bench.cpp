@@ -12,7 +12,7 @@
 #include <map>
 #include <memory>
 
-#include "pressure/MixedSourcePpe.hpp"
+#include "pressure/LaplacianPpe.hpp"
 #include "scene/Scene.hpp"
 #include "sim/Factory.hpp"
 
@@ -73,7 +73,7 @@ static void PpeAssembly(benchmark::State& st) {
   std::vector<double> div(p.size(), 0.0);
   const double dt = blockScene(st.range(0)).max_dt;
   PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
-  MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 2000);
+  LaplacianPpe ppe(4.5e-10, 1e-6, 2000);
   ppe.assemble(pb);  // warm-up: the first call allocates (page faults), steps reuse the memory
   for (auto _ : st) ppe.assemble(pb);
   st.counters["rows"] = double(ppe.matrix().rows());
@@ -85,13 +85,14 @@ static void PpeSolve(benchmark::State& st) {
   Level& l = levelFor(st.range(0));
   const auto& p = l.particles();
   const auto unknown = unknowns(l);
-  // A source as after one gravity step: the divergence of g dt over the floor layer.
-  std::vector<double> div(p.size(), 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fluid && p.pos[i].z() < l.spacing()) div[i] = -9.8 * 1e-3 / l.spacing();
+  // A source as after one gravity step: (1 - gamma) rho/dt times the divergence of g dt over the
+  // floor layer (eq. (9) at rest).
   const double dt = blockScene(st.range(0)).max_dt;
-  PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, div};
-  MixedSourcePpe ppe(0.01, 4.5e-10, 1e-6, 5000, double(st.range(1)), Numerics{}.ppe_coarse_size);
+  std::vector<double> src(p.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid && p.pos[i].z() < l.spacing()) src[i] = 0.99 * 1000.0 / dt * (-9.8 * 1e-3 / l.spacing());
+  PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, src};
+  LaplacianPpe ppe(4.5e-10, 1e-6, 5000, double(st.range(1)), Numerics{}.ppe_coarse_size);
   int iterations = 0;
   {  // warm-up, as in a run: the first solve allocates
     std::vector<double> pressure(p.size(), 0.0);

@@ -32,12 +32,15 @@ bool probe_name(const std::string& n, char c) {
 json pressure_json(const TimeSeries& s, const MetricParams& mp) {
   auto st = pressure_stats(s, mp);
   return {{"peak", num(st.peak)}, {"peak_time", num(st.peak_time)}, {"onset_time", opt_num(st.onset_time)},
+          {"peak_box", num(st.peak_box)}, {"peak_box_time", num(st.peak_box_time)},
+          {"raw_over_box", opt_num(st.raw_over_box)},
           {"t_begin", num(s.t_begin())}, {"t_end", num(s.t_end())}};
 }
 json pressure_cmp_json(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
   auto c = compare_pressure(s, r, mp);
   return {{"peak_rel_error", num(c.peak_rel_error)}, {"peak_ratio", num(c.peak_ratio)},
           {"peak_time_error", num(c.peak_time_error)}, {"onset_time_error", opt_num(c.onset_time_error)},
+          {"peak_box_rel_error", num(c.peak_box_rel_error)}, {"peak_box_ratio", num(c.peak_box_ratio)},
           {"window_rms_error", opt_num(c.window_rms_error)}, {"window_mae", opt_num(c.window_mae)},
           {"window_begin", opt_num(c.window_begin)}, {"window_end", opt_num(c.window_end)},
           {"window_samples", c.window_samples}};

@@ -12,6 +12,32 @@ TimeSeries clip(const TimeSeries& s, double t0, double t1) {
   return out;
 }
 
+namespace {
+/// int_{t_0}^{x} p dt of the linear interpolant, with the running integral I at the samples.
+double integral_to(const TimeSeries& s, const std::vector<double>& I, double x) {
+  const auto it = std::upper_bound(s.t.begin(), s.t.end(), x);
+  if (it == s.t.begin()) return 0.0;
+  const std::size_t k = std::size_t(it - s.t.begin()) - 1;
+  if (k + 1 >= s.size()) return I.back();
+  const double a = (x - s.t[k]) / (s.t[k + 1] - s.t[k]);
+  const double vx = s.v[k] + a * (s.v[k + 1] - s.v[k]);
+  return I[k] + 0.5 * (s.v[k] + vx) * (x - s.t[k]);
+}
+
+std::vector<double> running_integral(const TimeSeries& s) {
+  std::vector<double> I(s.size(), 0.0);
+  for (std::size_t k = 1; k < s.size(); ++k)
+    I[k] = I[k - 1] + 0.5 * (s.v[k] + s.v[k - 1]) * (s.t[k] - s.t[k - 1]);
+  return I;
+}
+}  // namespace
+
+double box_mean(const TimeSeries& s, double t, double w) {
+  if (s.size() < 2 || t - w / 2 < s.t_begin() - 1e-12 || t + w / 2 > s.t_end() + 1e-12) return NAN;
+  const auto I = running_integral(s);
+  return (integral_to(s, I, t + w / 2) - integral_to(s, I, t - w / 2)) / w;
+}
+
 PressureStats pressure_stats(const TimeSeries& p, const MetricParams& mp) {
   PressureStats st;
   if (p.empty()) return st;
@@ -19,6 +45,17 @@ PressureStats pressure_stats(const TimeSeries& p, const MetricParams& mp) {
   st.peak = m.value;
   st.peak_time = m.time;
   st.onset_time = first_crossing(p, mp.onset_level);
+  if (p.size() >= 2 && mp.box_width > 0) {
+    const auto I = running_integral(p);
+    const double h = mp.box_width / 2;
+    bool any = false;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.t[i] - h < p.t_begin() - 1e-12 || p.t[i] + h > p.t_end() + 1e-12) continue;
+      const double b = (integral_to(p, I, p.t[i] + h) - integral_to(p, I, p.t[i] - h)) / mp.box_width;
+      if (!any || b > st.peak_box) st.peak_box = b, st.peak_box_time = p.t[i], any = true;
+    }
+    if (any && st.peak_box > 0) st.raw_over_box = st.peak / st.peak_box;
+  }
   return st;
 }
 
@@ -29,6 +66,8 @@ PressureComparison compare_pressure(const TimeSeries& s, const TimeSeries& r,
   c.peak_rel_error = std::abs(ss.peak - rs.peak) / std::abs(rs.peak);
   c.peak_ratio = ss.peak / rs.peak;
   c.peak_time_error = ss.peak_time - rs.peak_time;
+  c.peak_box_rel_error = std::abs(ss.peak_box - rs.peak_box) / std::abs(rs.peak_box);
+  c.peak_box_ratio = ss.peak_box / rs.peak_box;
   if (ss.onset_time && rs.onset_time) c.onset_time_error = *ss.onset_time - *rs.onset_time;
   if (rs.onset_time && !s.empty() && !r.empty()) {
     double w0 = std::max({*rs.onset_time - mp.window_before, s.t_begin(), r.t_begin()});

@@ -14,16 +14,28 @@ struct MetricParams {
   double window_before = 0.02;   ///< impact window starts this long before the reference onset
   double window_after = 0.10;    ///< ... and ends this long after it [s]
   double arrival_rise = 0.01;    ///< height arrival: first rise above initial + this [m]
+  double box_width = 1e-3;       ///< pressure box mean: the sensor's sampling interval [s]
 };
 
 /// Pressure signal on its own.
 ///  peak       = max_i p(t_i) over the raw samples, peak_time = its t_i
 ///  onset_time = first time p reaches onset_level (1 kPa), linear interpolation between the
 ///               two samples around the crossing; empty if never reached
+///  peak_box   = max over the raw sample times t_i of the box mean
+///               (1/w) int_{t_i - w/2}^{t_i + w/2} p dt of the linearly interpolated signal,
+///               w = box_width (1 ms: what a 1 kHz sensor reports); peak_box_time = its t_i
+///  raw_over_box = peak / peak_box: near 1 for a resolved load, large for a spike of a step
+///               or two (a filter that hides a spike is not a fix: the ratio shows it)
 struct PressureStats {
   double peak = 0, peak_time = 0;
   std::optional<double> onset_time;
+  double peak_box = 0, peak_box_time = 0;
+  std::optional<double> raw_over_box;
 };
+
+/// The box mean of s over [t - w/2, t + w/2] (linear interpolation; NaN where the window
+/// leaves the signal's range).
+double box_mean(const TimeSeries& s, double t, double w);
 PressureStats pressure_stats(const TimeSeries& p, const MetricParams& mp = {});
 
 /// A pressure signal s against a reference r (experiment or VOF).
@@ -36,8 +48,10 @@ PressureStats pressure_stats(const TimeSeries& p, const MetricParams& mp = {});
 ///  window_rms_error = sqrt(mean_k (s(t_k) - r(t_k))^2) / |peak_r|
 ///  window_mae       = mean_k |s(t_k) - r(t_k)| / |peak_r|
 ///  (window metrics empty if the reference has no onset or W holds no clock sample)
+///  peak_box_rel_error, peak_box_ratio: the same for the 1 ms box-mean peaks
 struct PressureComparison {
   double peak_rel_error = 0, peak_ratio = 0, peak_time_error = 0;
+  double peak_box_rel_error = 0, peak_box_ratio = 0;
   std::optional<double> onset_time_error;
   std::optional<double> window_rms_error, window_mae;
   std::optional<double> window_begin, window_end;

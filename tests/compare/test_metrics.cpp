@@ -47,6 +47,24 @@ TEST(PressureMetrics, PeakValueTimeAndOnset) {
   EXPECT_NEAR(*st.onset_time, 0.42 - 0.01 * std::sqrt(2 * std::log(10.0)), 2e-5);
 }
 
+// The 1 ms box mean: a resolved load keeps its peak (ratio near 1), a spike of one 0.1 ms
+// sample loses most of it (ratio about 10), and a constant is its own mean.
+TEST(PressureMetrics, BoxMeanKeepsAResolvedPeakAndExposesASpike) {
+  auto wide = pulse(10000.0, 0.42, 0.01);
+  auto st = pressure_stats(wide);
+  EXPECT_NEAR(st.peak_box, 10000.0 * (1 - std::pow(0.5e-3 / 0.01, 2) / 6), 10.0);
+  ASSERT_TRUE(st.raw_over_box.has_value());
+  EXPECT_NEAR(*st.raw_over_box, 1.0, 2e-3);
+  TimeSeries spike = constant(0.0, 0.0, 0.5, 1e-4);
+  spike.v[2000] = 30000.0;  // one sample of 0.1 ms at t = 0.2 s: the triangle holds 3 Pa s
+  auto sp = pressure_stats(spike);
+  EXPECT_NEAR(sp.peak, 30000.0, 1e-9);
+  EXPECT_NEAR(sp.peak_box, 30000.0 * 1e-4 / 1e-3, 1e-6);
+  EXPECT_NEAR(*sp.raw_over_box, 10.0, 1e-6);
+  EXPECT_NEAR(box_mean(constant(5.0, 0.0, 1.0, 1e-3), 0.5, 1e-3), 5.0, 1e-12);
+  EXPECT_TRUE(std::isnan(box_mean(constant(5.0, 0.0, 1.0, 1e-3), 0.0, 1e-3)));
+}
+
 TEST(PressureMetrics, ShiftGivesTimeErrorEqualToShiftAndScaleGivesPeakError) {
   auto ref = pulse(10000.0, 0.40, 0.01);
   // same sampling grid shifted: build from the analytic form so both peak exactly on samples

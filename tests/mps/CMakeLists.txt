@@ -1,6 +1,6 @@
 # Unit tests of the solver's modules, and end-to-end runs of the overmps binary.
 set(MPS_UNIT_TESTS kernel_operators_test neighbors_test surface_test scene_test vtk_test
-    ppe_test geometry_test overlap_test threads_test)
+    ppe_test geometry_test overlap_test threads_test numerics_test)
 foreach(t ${MPS_UNIT_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE overmps_core GTest::gtest_main)

@@ -12,7 +12,7 @@
 #include "operators/Operators.hpp"
 #include "pressure/CoarseCorrection.hpp"
 #include "pressure/JacobiCg.hpp"
-#include "pressure/MixedSourcePpe.hpp"
+#include "pressure/LaplacianPpe.hpp"
 #include "pressure/SymmetricProduct.hpp"
 
 using namespace overmps;
@@ -43,14 +43,24 @@ struct Block {
 };
 }  // namespace
 
+/// The mixed source (9) of the block for a given divergence: (1 - gamma) rho/dt div
+/// - gamma rho/dt^2 (n - n0)/n0.
+std::vector<double> mixedSource(const Block& b, const std::vector<double>& div, double gamma, double dt,
+                                double rho) {
+  std::vector<double> s(b.parts.size(), 0.0);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    s[i] = (1 - gamma) * rho / dt * div[i] - gamma * rho / (dt * dt) * (b.parts.n[i] - b.c.n0) / b.c.n0;
+  return s;
+}
+
 /// Parameter: the coarse cell of the preconditioner in spacings (0: Jacobi alone).
 class PpePreconditioner : public ::testing::TestWithParam<double> {};
 
-TEST(MixedSourcePpe, MatrixIsSymmetricAndDiagonallyDominant) {
+TEST(LaplacianPpe, MatrixIsSymmetricAndDiagonallyDominant) {
   Block b;
-  std::vector<double> div(b.parts.size(), 0.0);
-  PpeProblem pb{b.parts, b.nl, b.c, 1e-3, 1000.0, b.unknown, div};
-  MixedSourcePpe ppe(0.01, 0.0, 1e-10, 1000);
+  const auto src = mixedSource(b, std::vector<double>(b.parts.size(), 0.0), 0.01, 1e-3, 1000.0);
+  PpeProblem pb{b.parts, b.nl, b.c, 1e-3, 1000.0, b.unknown, src};
+  LaplacianPpe ppe(0.0, 1e-10, 1000);
   ppe.assemble(pb);
   const Eigen::SparseMatrix<double> a = ppe.matrix();
   EXPECT_EQ(a.rows(), 6 * 6 * 6);
@@ -80,10 +90,10 @@ TEST(MixedSourcePpe, MatrixIsSymmetricAndDiagonallyDominant) {
 // The stored half of the matrix, mirrored, against a dense assembly of (9) from the pairs.
 TEST_P(PpePreconditioner, MatrixEqualsTheLaplacianOfThePairs) {
   Block b;
-  std::vector<double> div(b.parts.size(), 0.0);
   const double rho = 1000, dt = 1e-3, kappa = 4.5e-10;
-  PpeProblem pb{b.parts, b.nl, b.c, dt, rho, b.unknown, div};
-  MixedSourcePpe ppe(0.01, kappa, 1e-10, 1000, GetParam());
+  const auto src = mixedSource(b, std::vector<double>(b.parts.size(), 0.0), 0.01, dt, rho);
+  PpeProblem pb{b.parts, b.nl, b.c, dt, rho, b.unknown, src};
+  LaplacianPpe ppe(kappa, 1e-10, 1000, GetParam());
   ppe.assemble(pb);
   const Eigen::MatrixXd a = Eigen::MatrixXd(ppe.matrix());
   const auto& rows = ppe.rowParticle();
@@ -109,13 +119,13 @@ TEST_P(PpePreconditioner, MatrixEqualsTheLaplacianOfThePairs) {
 
 TEST_P(PpePreconditioner, SolvesForThePressureOfAKnownSource) {
   // Manufactured solution: choose p*, set the divergence so that (9) holds with gamma = 0
-  // (rhs = rho/dt div), solve and compare; with Jacobi alone and with the coarse correction.
+  // (s = rho/dt div), solve and compare; with Jacobi alone and with the coarse correction.
   Block b;
   const double rho = 1000, dt = 1e-3;
   std::vector<double> pstar(b.parts.size(), 0.0);
   for (std::size_t i = 0; i < b.parts.size(); ++i)
     if (b.unknown[i]) pstar[i] = 100.0 * (1.0 + b.parts.pos[i].x() + 2 * b.parts.pos[i].z());
-  MixedSourcePpe probe(0.0, 0.0, 1e-12, 5000, GetParam());
+  LaplacianPpe probe(0.0, 1e-12, 5000, GetParam());
   std::vector<double> zero(b.parts.size(), 0.0);
   PpeProblem pb0{b.parts, b.nl, b.c, dt, rho, b.unknown, zero};
   probe.assemble(pb0);
@@ -124,7 +134,8 @@ TEST_P(PpePreconditioner, SolvesForThePressureOfAKnownSource) {
   const Eigen::VectorXd ax = probe.matrix() * x;  // = -rho/dt div  =>  div = -dt/rho (A p*)
   std::vector<double> div(b.parts.size(), 0.0);
   for (std::size_t r = 0; r < probe.rowParticle().size(); ++r) div[probe.rowParticle()[r]] = -dt / rho * ax[r];
-  PpeProblem pb{b.parts, b.nl, b.c, dt, rho, b.unknown, div};
+  const auto src = mixedSource(b, div, 0.0, dt, rho);
+  PpeProblem pb{b.parts, b.nl, b.c, dt, rho, b.unknown, src};
   std::vector<double> p(b.parts.size(), 0.0);
   const auto st = probe.solve(pb, p);
   EXPECT_TRUE(st.converged);
@@ -361,7 +372,7 @@ void prescribeOuterLayers(Block& b, std::vector<std::uint8_t>& unknown, std::vec
 }
 }  // namespace
 
-TEST(MixedSourcePpe, PrescribedNeighboursAreDirichletValues) {
+TEST(LaplacianPpe, PrescribedNeighboursAreDirichletValues) {
   // The two outer layers carry a prescribed linear pressure (the buffer band of an overlap
   // region); the 4^3 inner particles have full neighbourhoods (r_e = 2.1 l0), no source. The
   // discrete Laplacian of a linear field vanishes on a full lattice, so the solve must return
@@ -370,7 +381,7 @@ TEST(MixedSourcePpe, PrescribedNeighboursAreDirichletValues) {
   std::vector<std::uint8_t> unknown, fixed;
   prescribeOuterLayers(b, unknown, fixed);
   std::vector<double> div(b.parts.size(), 0.0);
-  MixedSourcePpe ppe(0.0, 0.0, 1e-12, 5000);
+  LaplacianPpe ppe(0.0, 1e-12, 5000);
   PpeProblem pb{b.parts, b.nl, b.c, 1e-3, 1000.0, unknown, div};
   pb.fixed = &fixed;
   std::vector<double> p = b.parts.p;
@@ -408,7 +419,7 @@ TEST_P(PpePreconditioner, PrescribedNeighboursStayOutOfTheSystem) {
   for (std::size_t i = 0; i < b.parts.size(); ++i)
     for (auto k = b.nl.start[i]; k < b.nl.start[i + 1]; ++k)
       pairw[std::size_t(k)] = b.c.w_lap((b.parts.pos[b.nl.index[std::size_t(k)]] - b.parts.pos[i]).norm());
-  MixedSourcePpe evaluated(0.0, 0.0, 1e-12, 5000, GetParam()), stored(0.0, 0.0, 1e-12, 5000, GetParam());
+  LaplacianPpe evaluated(0.0, 1e-12, 5000, GetParam()), stored(0.0, 1e-12, 5000, GetParam());
   PpeProblem pe{b.parts, b.nl, b.c, 1e-3, 1000.0, unknown, div};
   pe.fixed = &fixed;
   PpeProblem ps = pe;

@@ -14,16 +14,14 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 }  // namespace
 
 Level::Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics,
-             const Box& bounds, std::unique_ptr<PressureSolver> pressure,
-             std::unique_ptr<SurfaceDetector> surface)
+             const Box& bounds, Methods methods)
     : parts_(std::move(particles)),
       c_(LevelConstants::make(spacing, numerics.re_number_density, numerics.re_laplacian)),
       phys_(physics),
       num_(numerics),
       // A small skin: the lists built at r* also serve the next step's viscous term.
       cells_(bounds, std::max(c_.w_n.re, c_.w_lap.re) * 1.05),
-      pressure_(std::move(pressure)),
-      surface_(std::move(surface)) {}
+      m_(std::move(methods)) {}
 
 void Level::prepare() {
   rebuildNeighbors();
@@ -81,7 +79,8 @@ void Level::listParticles(bool rows) {
 StepStats Level::step(double dt) {
   StepStats st;
   auto t0 = Clock::now();
-  explicitStep(dt);
+  const auto [viscous, gravity] = explicitStep(dt);
+  st.energy.viscous = viscous;
   times_.explicit_s += since(t0);
 
   t0 = Clock::now();
@@ -94,7 +93,9 @@ StepStats Level::step(double dt) {
   if (hooks_) hooks_->afterNeighbors(*this, dt);
 
   t0 = Clock::now();
-  st.collisions = collide(dt);
+  const auto before = regularise(Regulariser::Stage::BeforeDensity, dt);
+  st.collisions = int(before.events);
+  st.energy.collisions = before.energy;
   densityAndSurface();
   if (hooks_) hooks_->afterSurface(*this);
   times_.density_surface_s += since(t0);
@@ -104,72 +105,66 @@ StepStats Level::step(double dt) {
   times_.ppe_solve_s += st.ppe.solve_s;
 
   t0 = Clock::now();
-  correct(dt);
+  // The explicit step's O(dt^2) change under gravity is undone by the correction in still
+  // water: counted with it, the pressure's share is zero at rest.
+  st.energy.pressure = gravity + correct(dt);
   times_.correction_s += since(t0);
-  if (hooks_) hooks_->afterStep(*this, dt);
+
+  t0 = Clock::now();
+  const auto after = regularise(Regulariser::Stage::AfterCorrection, dt);
+  st.regularised = after.events;
+  st.energy.regularisation = after.energy;
+  times_.regularisation_s += since(t0);
   ++steps_;
   return st;
 }
 
-void Level::explicitStep(double dt) {
+/// Returns the viscous work, sum_i m (u_i + dv_i/2) . dv_visc,i, and the rest of the change of
+/// kinetic plus potential energy (O(dt^2) per particle under gravity).
+std::pair<double, double> Level::explicitStep(double dt) {
   const std::size_t n = parts_.size();
   listParticles(false);  // births and removals since the last build change the indices
   dv_.resize(n);
+  dx_.resize(n);
   const bool viscous = phys_.viscosity > 0 && nl_.start.size() == n + 1;
   const long nf = long(fluidIdx_.size());
-#pragma omp parallel for schedule(static)
+  double work = 0, de = 0;
+#pragma omp parallel for schedule(static) reduction(+ : work)
   for (long f = 0; f < nf; ++f) {
     const std::size_t i = std::size_t(fluidIdx_[f]);
     Vec3 a = phys_.gravity;
-    if (viscous) a += phys_.viscosity * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
+    if (viscous) {
+      const Vec3 av = phys_.viscosity * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
+      a += av;
+      work += (parts_.vel[i] + 0.5 * dt * a).dot(dt * av);
+    }
     dv_[i] = dt * a;
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) reduction(+ : de)
   for (long f = 0; f < nf; ++f) {
     const std::size_t i = std::size_t(fluidIdx_[f]);
-    parts_.vel[i] += dv_[i];
+    const Vec3 v1 = parts_.vel[i] + dv_[i];
+    de += 0.5 * (v1.squaredNorm() - parts_.vel[i].squaredNorm()) - phys_.gravity.dot(dt * v1);
+    parts_.vel[i] = v1;
     parts_.pos[i] += dt * parts_.vel[i];
   }
+  return {mass() * work, mass() * (de - work)};
 }
 
-/// Collision model for pairs closer than collision_distance * l0 (Lee et al. 2011): the
-/// approaching part of the relative normal velocity is removed with restitution e, split
-/// equally between two fluid particles, taken whole by a fluid particle hitting a wall.
-/// Uses the velocities from before any correction of this pass, so the result does not depend
-/// on the order of particles or threads.
-int Level::collide(double dt) {
-  const double dc = num_.collision_distance * c_.l0;
-  if (dc <= 0) return 0;
-  const double dc2 = dc * dc, e = num_.restitution;
+RegulariseStats Level::regularise(Regulariser::Stage stage, double dt) {
+  RegulariseStats total;
   dv_.resize(parts_.size());
-  int count = 0;
-  const long nf = long(fluidIdx_.size());
-#pragma omp parallel for schedule(static) reduction(+ : count)
-  for (long f = 0; f < nf; ++f) {
-    const std::size_t i = std::size_t(fluidIdx_[f]);
-    Vec3 du = Vec3::Zero();
-    for (auto j : nl_.of(i)) {
-      const Vec3 r = parts_.pos[j] - parts_.pos[i];
-      const double r2 = r.squaredNorm();
-      if (r2 >= dc2 || r2 <= 0) continue;
-      const Vec3 nrm = r / std::sqrt(r2);
-      const double vn = (parts_.vel[i] - parts_.vel[j]).dot(nrm);
-      if (vn <= 0) continue;
-      const double share = parts_.kind[j] == Kind::Fluid ? 0.5 : 1.0;
-      du -= share * (1.0 + e) * vn * nrm;
-      ++count;
-    }
-    dv_[i] = du;
+  dx_.resize(parts_.size());
+  const std::vector<std::uint8_t>* fixed =
+      stage == Regulariser::Stage::AfterCorrection && has_fixed_ ? &fixed_ : nullptr;
+  for (const auto& r : m_.regularisers) {
+    if (r->stage() != stage) continue;
+    RegulariseContext ctx{parts_, nl_, c_, fluidIdx_, fixed, dt, mass(), phys_.gravity, dv_, dx_};
+    const auto st = r->apply(ctx);
+    total.events += st.events;
+    total.energy += st.energy;
   }
-  if (count > 0) {
-#pragma omp parallel for schedule(static)
-    for (long f = 0; f < nf; ++f) {
-      const std::size_t i = std::size_t(fluidIdx_[f]);
-      parts_.vel[i] += dv_[i];
-      parts_.pos[i] += dt * dv_[i];
-    }
-  }
-  return count;
+  return total;
 }
 
 void Level::densityAndSurface() {
@@ -191,22 +186,22 @@ void Level::densityAndSurface() {
     parts_.n[i] = s;
   }
   std::fill(parts_.surface.begin(), parts_.surface.end(), std::uint8_t(0));
-  surface_->detect(parts_, nl_, c_, need_);
+  m_.surface->detect(parts_, nl_, c_, need_);
 }
 
 PpeStats Level::solvePressure(double dt) {
   const std::size_t n = parts_.size();
   unknown_.assign(n, 0);
-  div_.assign(n, 0.0);
-  const long rows = long(rowIdx_.size());
-#pragma omp parallel for schedule(static)
-  for (long q = 0; q < rows; ++q) {
-    const std::size_t i = std::size_t(rowIdx_[q]);
-    if (parts_.surface[i]) continue;
-    unknown_[i] = 1;
-    div_[i] = ops::divergence(parts_.pos, parts_.vel, nl_, c_, i, ops::Stored{pairw_.data() + nl_.start[i]});
-  }
-  PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, div_};
+  source_.assign(n, 0.0);
+  for (auto i : rowIdx_)
+    if (!parts_.surface[i]) unknown_[i] = 1;
+  // Time-scale correction: the source acts over max(dt, l0/c) (numerics.pressure_wave_speed c),
+  // so that the pressure answering a velocity jump does not grow as 1/dt.
+  double dtSource = dt;
+  if (num_.pressure_wave_speed > 0) dtSource = std::max(dt, c_.l0 / num_.pressure_wave_speed);
+  m_.source->compute(SourceInput{parts_, nl_, c_, pairw_, rowIdx_, unknown_, dt, dtSource, phys_.density},
+                     source_);
+  PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, source_};
   if (c_.w_lap.re == c_.w_n.re) pb.pair_weights = &pairw_;
   if (hooks_ && hooks_->ppeCorrection(*this, vweight_, vpressure_)) {
     pb.virtual_weight = &vweight_;
@@ -218,7 +213,7 @@ PpeStats Level::solvePressure(double dt) {
       if (fixed_[i]) unknown_[i] = 0, parts_.p[i] = vpressure_[i];
     pb.fixed = &fixed_;
   }
-  PpeStats st = pressure_->solve(pb, parts_.p);
+  PpeStats st = m_.pressure->solve(pb, parts_.p);
   const bool clamp = num_.clamp_negative_pressure;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -240,13 +235,13 @@ PpeStats Level::solvePressure(double dt) {
   return st;
 }
 
-void Level::correct(double dt) {
+/// Returns the change of the fluid's kinetic plus potential energy by the correction.
+double Level::correct(double dt) {
   const std::size_t n = parts_.size();
   const bool withRef = hooks_ && hooks_->gradientReference(*this, pself_, gextra_);
   const double k = dt / phys_.density;
-  const bool minimumGradient = num_.gradient == "minimum";
-  const bool differenceGradient = num_.gradient == "difference";
   dv_.resize(n);
+  m_.gradient->prepare(parts_, nl_, c_, pairw_, fluidIdx_);
   const long nf = long(fluidIdx_.size());
 #pragma omp parallel for schedule(static)
   for (long f = 0; f < nf; ++f) {
@@ -255,26 +250,28 @@ void Level::correct(double dt) {
       dv_[i] = Vec3::Zero();
       continue;
     }
+    const double* w = pairw_.data() + nl_.start[i];
     Vec3 g;
-    const ops::Stored w{pairw_.data() + nl_.start[i]};
     if (withRef && !std::isnan(pself_[i])) {
       // A truncated boundary gives the value of the p_i slot of (5) itself: p_cell for (18),
       // -p_cell for (17).
-      g = ops::gradient(parts_.pos, parts_.p, pself_[i], nl_, c_, i, w) + gextra_[i];
-    } else if (minimumGradient) {
-      g = ops::gradientMinimum(parts_.pos, parts_.p, parts_.p[i], nl_, c_, i, w);
+      g = m_.gradient->withReference(parts_, nl_, c_, w, i, -pself_[i]) + gextra_[i];
     } else {
-      g = ops::gradient(parts_.pos, parts_.p, differenceGradient ? -parts_.p[i] : parts_.p[i], nl_, c_, i, w);
+      g = m_.gradient->at(parts_, nl_, c_, w, i);
     }
     dv_[i] = -k * g;
   }
   // Applied after all gradients are known: they read the neighbours' positions.
-#pragma omp parallel for schedule(static)
+  double de = 0;
+#pragma omp parallel for schedule(static) reduction(+ : de)
   for (long f = 0; f < nf; ++f) {
     const std::size_t i = std::size_t(fluidIdx_[f]);
-    parts_.vel[i] += dv_[i];
+    const Vec3 v1 = parts_.vel[i] + dv_[i];
+    de += 0.5 * (v1.squaredNorm() - parts_.vel[i].squaredNorm()) - phys_.gravity.dot(dt * dv_[i]);
+    parts_.vel[i] = v1;
     parts_.pos[i] += dt * dv_[i];
   }
+  return mass() * de;
 }
 
 double Level::maxFluidSpeed() const {

@@ -6,7 +6,10 @@
 #include "level/StepHooks.hpp"
 #include "neighbors/CellList.hpp"
 #include "operators/LevelConstants.hpp"
+#include "pressure/PressureGradient.hpp"
 #include "pressure/PressureSolver.hpp"
+#include "pressure/SourceTerm.hpp"
+#include "regularisation/Regulariser.hpp"
 #include "scene/Scene.hpp"
 #include "surface/SurfaceDetector.hpp"
 
@@ -18,12 +21,25 @@ class CheckpointReader;
 /// Wall-clock seconds spent in each phase of the step, summed over the run.
 struct PhaseTimes {
   double explicit_s = 0, neighbors_s = 0, density_surface_s = 0, ppe_assembly_s = 0,
-         ppe_solve_s = 0, correction_s = 0;
+         ppe_solve_s = 0, correction_s = 0, regularisation_s = 0;
+};
+
+/// J: what each phase of a step changed in the fluid's kinetic plus potential energy
+/// (negative: energy taken). Gravity alone changes neither sum; the explicit phase's share
+/// is the viscous work (and the time integration's error, in `other` of run.json).
+struct StepEnergy {
+  double viscous = 0, collisions = 0, pressure = 0, regularisation = 0;
+  StepEnergy& operator+=(const StepEnergy& o) {
+    viscous += o.viscous, collisions += o.collisions, pressure += o.pressure, regularisation += o.regularisation;
+    return *this;
+  }
 };
 
 struct StepStats {
   PpeStats ppe;
   int collisions = 0;
+  long regularised = 0;  ///< pairs or particles the after-correction regularisers changed
+  StepEnergy energy;
 };
 
 /// One resolution's particles and its MPS stepper (semi-implicit, Koshizuka & Oka 1996, with
@@ -34,19 +50,27 @@ class Level {
     double density, viscosity;
     Vec3 gravity;
   };
+  /// The methods a level's step is made of (each chosen by scene keys: sim/Factory).
+  struct Methods {
+    std::unique_ptr<PressureSolver> pressure;
+    std::unique_ptr<SurfaceDetector> surface;
+    std::unique_ptr<SourceTerm> source;
+    std::unique_ptr<PressureGradient> gradient;
+    std::vector<std::unique_ptr<Regulariser>> regularisers;
+  };
   Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics,
-        const Box& bounds, std::unique_ptr<PressureSolver> pressure,
-        std::unique_ptr<SurfaceDetector> surface);
+        const Box& bounds, Methods methods);
 
   /// Neighbour lists, number density and surface flags of the initial state.
   void prepare();
 
   /// One step of length dt:
   ///  1. u* = u + dt (nu lap u + g),  r* = r + dt u*           (explicit, eq. (2) without p)
-  ///  2. neighbour lists at r*, collisions of close pairs
-  ///  3. n*, free surface (10)-(11), div u* (6)
-  ///  4. PPE (9) for p^{n+1}
-  ///  5. u = u* - dt/rho <grad p> (5),  r = r* - dt^2/rho <grad p>
+  ///  2. neighbour lists at r*, regularisers of that stage (collisions of close pairs)
+  ///  3. n*, free surface (10)-(11)
+  ///  4. the source term (eq. (9) or another), the PPE for p^{n+1}
+  ///  5. u = u* - dt/rho <grad p>,  r = r* - dt^2/rho <grad p>
+  ///  6. regularisers of that stage (dynamic stabilisation, particle shifting)
   StepStats step(double dt);
 
   /// The largest fluid speed.
@@ -60,6 +84,8 @@ class Level {
   const LevelConstants& constants() const { return c_; }
   const PhaseTimes& times() const { return times_; }
   double spacing() const { return c_.l0; }
+  /// Mass of one particle, rho l0^3.
+  double mass() const { return phys_.density * c_.l0 * c_.l0 * c_.l0; }
   /// Particles whose neighbourhood was computed this step (fluid, and walls near fluid).
   const std::vector<std::uint8_t>& active() const { return need_; }
 
@@ -74,11 +100,11 @@ class Level {
   void load(CheckpointReader& r);
 
  private:
-  void explicitStep(double dt);
-  int collide(double dt);
+  std::pair<double, double> explicitStep(double dt);
+  RegulariseStats regularise(Regulariser::Stage stage, double dt);
   void densityAndSurface();
   PpeStats solvePressure(double dt);
-  void correct(double dt);
+  double correct(double dt);
   /// Cell bins, neighbour rows and need_ from list_pos_ and list_kind_.
   void indexNeighbors();
   /// The fluid (and, with rows, the particles with a row) as index lists.
@@ -90,8 +116,7 @@ class Level {
   Numerics num_;
   CellList cells_;
   NeighborList nl_;
-  std::unique_ptr<PressureSolver> pressure_;
-  std::unique_ptr<SurfaceDetector> surface_;
+  Methods m_;
   StepHooks* hooks_ = nullptr;
   std::vector<Vec3> list_pos_;  // positions and kinds at the last neighbour build
   std::vector<Kind> list_kind_;
@@ -101,9 +126,9 @@ class Level {
   // is read in a step, so none of it is part of a checkpoint.
   Particles spare_;  // the reordering by cell
   std::vector<std::int32_t> fluidIdx_, rowIdx_;  // the fluid; the particles with a row
-  std::vector<double> div_, vweight_, vpressure_, pself_;
+  std::vector<double> source_, vweight_, vpressure_, pself_;
   std::vector<double> pairw_;  // W(|r_j - r_i|) per neighbour-list entry, at this step's r*
-  std::vector<Vec3> dv_, gextra_;
+  std::vector<Vec3> dv_, dx_, gextra_;
   long steps_ = 0;
   PhaseTimes times_;
 };

@@ -21,6 +21,7 @@ LevelConstants LevelConstants::make(double l0, double re_n, double re_lap) {
         const Vec3 r = Vec3(i, j, k) * l0;
         const double d = r.norm();
         c.n0 += c.w_n(d);
+        c.n_rate -= d * c.w_n.derivative(d) / LevelConstants::d;
         const double wl = c.w_lap(d);
         c.n0_lap += wl;
         sumW += wl;

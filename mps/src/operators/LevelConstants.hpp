@@ -13,6 +13,9 @@ struct LevelConstants {
   double n0_lap = 0;            ///< initial number density with w_lap, eq. (7)
   double lambda = 0;            ///< eq. (8) on the lattice
   double f0 = 0;                ///< |F| of eq. (10) for a particle on a flat free surface
+  /// -(1/d) sum_j |r_j| W'(|r_j|) on the lattice: Dn/Dt / n_rate is the divergence of a uniform
+  /// expansion there (the higher-order source's normalisation; 1.33 n0 at r_e = 2.5 l0).
+  double n_rate = 0;
 
   /// re_n and re_lap in units of l0.
   static LevelConstants make(double l0, double re_n, double re_lap);

@@ -16,7 +16,7 @@ struct PpeProblem {
   double dt;
   double density;
   const std::vector<std::uint8_t>& unknown;  ///< 1: p_i is solved for (fluid or wall, inner)
-  const std::vector<double>& divergence;     ///< <div u*>_i by eq. (6)
+  const std::vector<double>& source;         ///< s_i of a SourceTerm (PPE right-hand side)
   /// Optional, eq. (16): weight c (n0 - n*_i) of a virtual neighbour at pressure p_cell,
   /// added to the diagonal, and the matching right-hand side c (n0 - n*_i) p_cell.
   const std::vector<double>* virtual_weight = nullptr;

@@ -53,6 +53,25 @@ struct Numerics {
   /// repulsion 2P W(r)/r under which the cubic lattice has growing shear modes that the PPE
   /// cannot see (mps/tools/lattice_stability.py): still water reached 2 m/s in 1 s.
   std::string gradient = "minimum";
+  /// Multiply the gradient by the corrective matrix of Khayyer & Gotoh (2011), which makes it
+  /// exact for a linear field on any neighbourhood (pressure/PressureGradient.hpp).
+  bool gradient_correction = false;
+  /// The corrective matrix is used where its inverse's smallest eigenvalue exceeds this times
+  /// the full lattice's (below it the neighbourhood is a sheet or a splash), in (0, 1).
+  double gradient_correction_threshold = 0.2;
+  /// PPE source: "mixed" (eq. (9)), "high_order" (Khayyer & Gotoh 2009) or "high_order_ecs"
+  /// (with the error-compensating terms, Khayyer & Gotoh 2011) (pressure/SourceTerm.hpp).
+  std::string source = "mixed";
+  /// m/s; > 0: the source acts over max(dt, l0 / c) instead of dt (time-scale correction),
+  /// so that the pressure does not scale with 1/dt once dt < l0/c; 0: off.
+  double pressure_wave_speed = 0.0;
+  /// In spacings; > 0: dynamic stabilisation of pairs closer than this (Tsuruta et al. 2013).
+  double ds_distance = 0.0;
+  /// Particle shifting: "none", "fickian" (Lind et al. 2012) or "optimised" (Khayyer, Gotoh &
+  /// Shimizu 2017) (regularisation/ParticleShifting.hpp).
+  std::string shifting = "none";
+  /// A of the shifting's diffusion coefficient D = A l0 |u| dt (Skillen et al. 2013).
+  double shifting_coefficient = 2.0;
 };
 
 /// A region of interest with finer particles (section 3 of the paper).
@@ -107,6 +126,8 @@ struct Scene {
   std::vector<PressureProbe> pressure_probes;
   std::vector<HeightProbe> height_probes;
   double vtk_interval = 0;  ///< 0: no VTK output
+  /// s of simulated time between rows of run.json "diagnostics" (energies, fluid extent); 0: none.
+  double diagnostics_interval = 0.01;
   /// DIR/checkpoint.bin is rewritten every checkpoint_steps steps and every checkpoint_wall_s
   /// seconds of wall time (0 turns either off), at t = 0, at the end and on SIGINT/SIGTERM.
   int checkpoint_steps = 0;

@@ -27,7 +27,8 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
   j["probes"] = {{"pressure", pp}, {"height", hp}};
   j["output"] = {{"vtk_interval", s.vtk_interval},
                  {"checkpoint_steps", s.checkpoint_steps},
-                 {"checkpoint_wall_s", s.checkpoint_wall_s}};
+                 {"checkpoint_wall_s", s.checkpoint_wall_s},
+                 {"diagnostics_interval", s.diagnostics_interval}};
   const auto& n = s.numerics;
   j["numerics"] = {{"re_number_density", n.re_number_density},
                    {"re_laplacian", n.re_laplacian},
@@ -47,7 +48,14 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
                    {"max_lost_fraction", n.max_lost_fraction},
                    {"probe_radius", n.probe_radius},
                    {"sort_interval", n.sort_interval},
-                   {"gradient", n.gradient}};
+                   {"gradient", n.gradient},
+                   {"gradient_correction", n.gradient_correction},
+                   {"gradient_correction_threshold", n.gradient_correction_threshold},
+                   {"source", n.source},
+                   {"pressure_wave_speed", n.pressure_wave_speed},
+                   {"ds_distance", n.ds_distance},
+                   {"shifting", n.shifting},
+                   {"shifting_coefficient", n.shifting_coefficient}};
   if (s.overlap)
     j["overlap"] = {{"spacing", s.overlap->spacing},      {"region", box(s.overlap->region)},
                     {"band_layers", s.overlap->band_layers}, {"chi0", s.overlap->chi0},

@@ -38,7 +38,8 @@ void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
                "surface_density_ratio", "ppe_tolerance", "ppe_max_iterations", "compressibility",
                "collision_distance", "restitution", "wall_layers", "clamp_negative_pressure",
                "max_speed", "max_lost_fraction", "probe_radius", "sort_interval", "gradient", "ppe_coarse_cell",
-               "ppe_coarse_size"});
+               "ppe_coarse_size", "gradient_correction", "gradient_correction_threshold", "source",
+               "pressure_wave_speed", "ds_distance", "shifting", "shifting_coefficient"});
   auto get = [&](const char* key, double& v, auto check) {
     if (n[key]) v = (r.*check)(n[key], k + "." + key);
   };
@@ -73,6 +74,24 @@ void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
     if (num.gradient != "conservative" && num.gradient != "minimum" && num.gradient != "difference")
       r.fail(n["gradient"], k + ".gradient", "must be 'minimum', 'conservative' or 'difference'");
   }
+  if (n["gradient_correction"])
+    num.gradient_correction = r.boolean(n["gradient_correction"], k + ".gradient_correction");
+  if (n["gradient_correction_threshold"])
+    num.gradient_correction_threshold =
+        r.inRange(n["gradient_correction_threshold"], k + ".gradient_correction_threshold", 1e-6, 1.0);
+  if (n["source"]) {
+    num.source = r.string(n["source"], k + ".source");
+    if (num.source != "mixed" && num.source != "high_order" && num.source != "high_order_ecs")
+      r.fail(n["source"], k + ".source", "must be 'mixed', 'high_order' or 'high_order_ecs'");
+  }
+  get("pressure_wave_speed", num.pressure_wave_speed, &SceneReader::nonNegative);
+  if (n["ds_distance"]) num.ds_distance = r.inRange(n["ds_distance"], k + ".ds_distance", 0.0, 1.0);
+  if (n["shifting"]) {
+    num.shifting = r.string(n["shifting"], k + ".shifting");
+    if (num.shifting != "none" && num.shifting != "fickian" && num.shifting != "optimised")
+      r.fail(n["shifting"], k + ".shifting", "must be 'none', 'fickian' or 'optimised'");
+  }
+  get("shifting_coefficient", num.shifting_coefficient, &SceneReader::nonNegative);
   if (num.gamma > 1) r.fail(n["gamma"], k + ".gamma", "must lie in [0, 1]");
   if (num.max_lost_fraction > 1) r.fail(n["max_lost_fraction"], k + ".max_lost_fraction", "must lie in [0, 1]");
   if (num.ppe_coarse_cell > 0 && num.ppe_coarse_cell < 1)
@@ -262,7 +281,9 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
   }
 
   if (const auto& out = root["output"]) {
-    r.checkKeys(out, "output", {"vtk_interval", "checkpoint_steps", "checkpoint_wall_s"});
+    r.checkKeys(out, "output", {"vtk_interval", "checkpoint_steps", "checkpoint_wall_s", "diagnostics_interval"});
+    if (out["diagnostics_interval"])
+      s.diagnostics_interval = r.nonNegative(out["diagnostics_interval"], "output.diagnostics_interval");
     if (out["vtk_interval"]) s.vtk_interval = r.nonNegative(out["vtk_interval"], "output.vtk_interval");
     if (out["checkpoint_steps"])
       s.checkpoint_steps = r.integer(out["checkpoint_steps"], "output.checkpoint_steps", 0, 1000000000);

@@ -1,7 +1,8 @@
 #include "sim/Factory.hpp"
 
 #include "geometry/ParticleGenerator.hpp"
-#include "pressure/MixedSourcePpe.hpp"
+#include "pressure/LaplacianPpe.hpp"
+#include "regularisation/Regulariser.hpp"
 #include "surface/AsymmetrySurfaceDetector.hpp"
 
 namespace overmps {
@@ -18,13 +19,17 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
   GeometrySpec g{scene.tank, scene.open_top, scene.obstacles, scene.fluid, spacing,
                  scene.numerics.wall_layers, clip};
   const auto& n = scene.numerics;
-  auto ppe = std::make_unique<MixedSourcePpe>(n.gamma, n.compressibility, n.ppe_tolerance,
-                                              n.ppe_max_iterations, n.ppe_coarse_cell,
-                                              n.ppe_coarse_size);
-  auto surface = std::make_unique<AsymmetrySurfaceDetector>(n.surface_threshold, n.surface_density_ratio);
+  Level::Methods m;
+  m.pressure = std::make_unique<LaplacianPpe>(n.compressibility, n.ppe_tolerance, n.ppe_max_iterations,
+                                              n.ppe_coarse_cell, n.ppe_coarse_size);
+  m.surface = std::make_unique<AsymmetrySurfaceDetector>(n.surface_threshold, n.surface_density_ratio);
+  m.source = makeSourceTerm(n.source, n.gamma);
+  m.gradient = std::make_unique<PressureGradient>(n.gradient, n.gradient_correction,
+                                                  n.gradient_correction_threshold);
+  m.regularisers = makeRegularisers(n);
   return std::make_unique<Level>(generateParticles(g), spacing,
                                  Level::Physics{scene.density, scene.viscosity, scene.gravity}, n,
-                                 levelBounds(scene, spacing), std::move(ppe), std::move(surface));
+                                 levelBounds(scene, spacing), std::move(m));
 }
 
 }  // namespace overmps

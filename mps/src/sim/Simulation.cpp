@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -34,6 +35,33 @@ Simulation::Simulation(const Scene& scene)
     fine_->prepare();
     stats_.fine_fluid_max = stats_.fine_fluid_initial = fine_->particles().count(Kind::Fluid);
   }
+  recordDiagnostics();
+}
+
+void Simulation::recordDiagnostics() {
+  if (scene_.diagnostics_interval <= 0) return;
+  const auto& p = coarse_->particles();
+  const double m = coarse_->mass();
+  double ke = 0, pe = 0;
+  std::vector<double> xs;
+  xs.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    ke += 0.5 * m * p.vel[i].squaredNorm();
+    pe -= m * scene_.gravity.dot(p.pos[i]);
+    xs.push_back(p.pos[i].x());
+  }
+  double lo = 0, hi = 0;
+  if (!xs.empty()) {
+    const std::size_t k = std::size_t(0.001 * double(xs.size() - 1));
+    std::nth_element(xs.begin(), xs.begin() + k, xs.end());
+    lo = xs[k];
+    std::nth_element(xs.begin(), xs.end() - 1 - k, xs.end());
+    hi = xs[xs.size() - 1 - k];
+  }
+  const auto& e = stats_.energy;
+  stats_.diagnostics.push_back({time_, ke, pe, e.viscous, e.collisions, e.pressure, e.regularisation, lo, hi});
+  stats_.next_diagnostics = time_ + scene_.diagnostics_interval;
 }
 
 std::vector<const Level*> Simulation::levels() const {
@@ -130,6 +158,9 @@ bool Simulation::step(double dt) {
   recordExtremes(umax, strays_now);
   if (strays_now.through_walls + strays_now.over_rim > 0) removeLeavers();
   stats_.collisions += st.collisions;
+  stats_.energy += st.energy;
+  if (scene_.diagnostics_interval > 0 && time_ >= stats_.next_diagnostics - 1e-9 * scene_.max_dt)
+    recordDiagnostics();
   stats_.particle_steps += double(coarse_->particles().size());
   if (fine_) {
     const auto nf = fine_->particles().count(Kind::Fluid);
@@ -296,7 +327,20 @@ nlohmann::ordered_json Simulation::summary(const std::string& status, double wal
                         {"density_surface", t.density_surface_s},
                         {"ppe_assembly", t.ppe_assembly_s},
                         {"ppe_solve", t.ppe_solve_s},
-                        {"correction", t.correction_s}};
+                        {"correction", t.correction_s},
+                        {"regularisation", t.regularisation_s}};
+  {
+    const auto& e = stats_.energy;
+    j["energy"] = {{"viscous", e.viscous},
+                   {"collisions", e.collisions},
+                   {"pressure", e.pressure},
+                   {"regularisation", e.regularisation}};
+    auto cols = nlohmann::ordered_json::array();
+    for (const char* c : kDiagnosticsNames) cols.push_back(c);
+    auto rows = nlohmann::ordered_json::array();
+    for (const auto& d : stats_.diagnostics) rows.push_back(d);
+    j["diagnostics"] = {{"interval", scene_.diagnostics_interval}, {"columns", cols}, {"rows", rows}};
+  }
   if (fine_) {
     const auto& f = fine_->particles();
     auto hist = nlohmann::ordered_json::array();
@@ -319,7 +363,8 @@ nlohmann::ordered_json Simulation::summary(const std::string& status, double wal
     const auto& ft = fine_->times();
     j["phase_times_s"]["fine"] = {{"explicit", ft.explicit_s},         {"neighbors", ft.neighbors_s},
                                   {"density_surface", ft.density_surface_s}, {"ppe_assembly", ft.ppe_assembly_s},
-                                  {"ppe_solve", ft.ppe_solve_s},       {"correction", ft.correction_s}};
+                                  {"ppe_solve", ft.ppe_solve_s},       {"correction", ft.correction_s},
+                                  {"regularisation", ft.regularisation_s}};
   }
   j["scene"] = sceneToJson(scene_);
   return j;

@@ -37,6 +37,15 @@ struct Strays {
   Vec3 through_at = Vec3::Zero();  ///< where the first particle through a wall is
 };
 
+/// Columns of run.json "diagnostics": time; kinetic and potential energy of the coarse fluid
+/// (J, potential from z = 0); the energy the viscous term, the collisions, the pressure
+/// correction and the other regularisers changed it by so far (J); the fluid's extent in x
+/// (the 0.1 % and 99.9 % quantiles of the fluid particles' x, so a lone spray particle does
+/// not count: the leading edges of a dam break).
+inline constexpr std::size_t kDiagnosticsColumns = 9;
+inline const char* const kDiagnosticsNames[kDiagnosticsColumns] = {
+    "time", "kinetic", "potential", "viscous", "collisions", "pressure", "regularisation", "x_min", "x_max"};
+
 /// Figures of a run, summed over its steps; written into run.json.
 struct RunStats {
   long steps = 0;
@@ -63,6 +72,10 @@ struct RunStats {
   std::size_t fine_fluid_max = 0, fine_fluid_initial = 0;
   double volume_drift_max = 0;  // max |V_fine - V_coarse,region| / V_coarse,region
   std::vector<std::array<double, 5>> history;  // t, fine fluid, births, removals, drift
+  // Coarse level: what each phase did to the fluid's energy, summed (J); the diagnostics rows.
+  StepEnergy energy;
+  double next_diagnostics = 0;
+  std::vector<std::array<double, kDiagnosticsColumns>> diagnostics;
   void save(CheckpointWriter& w) const;
   void load(CheckpointReader& r);
 };
@@ -142,6 +155,7 @@ class Simulation {
   RunStats stats_;
   std::string divergence_;
   void recordExtremes(double umax, const Strays& now);
+  void recordDiagnostics();
   void removeLeavers();
   Particles backup_, fine_backup_;  ///< the state before the step, for a rollback
   double initial_volume_ = 0;

@@ -8,7 +8,7 @@
 namespace overmps {
 
 // A field added to RunStats must be saved and loaded below (and checkpoint::kVersion raised).
-static_assert(sizeof(RunStats) == 240, "RunStats changed: update RunStats::save/load");
+static_assert(sizeof(RunStats) == 304, "RunStats changed: update RunStats::save/load");
 
 void RunStats::save(CheckpointWriter& w) const {
   w.tag("STAT");
@@ -39,6 +39,9 @@ void RunStats::save(CheckpointWriter& w) const {
   w.put(fine_fluid_max);
   w.put(volume_drift_max);
   w.put(history);
+  w.put(energy);
+  w.put(next_diagnostics);
+  w.put(diagnostics);
 }
 
 void RunStats::load(CheckpointReader& r) {
@@ -70,6 +73,9 @@ void RunStats::load(CheckpointReader& r) {
   r.get(fine_fluid_max);
   r.get(volume_drift_max);
   r.get(history);
+  r.get(energy);
+  r.get(next_diagnostics);
+  r.get(diagnostics);
 }
 
 void Simulation::save(CheckpointWriter& w) const {

@@ -1,4 +1,4 @@
-#include "pressure/MixedSourcePpe.hpp"
+#include "pressure/LaplacianPpe.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,7 +12,7 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-void MixedSourcePpe::numberRows(const PpeProblem& pb) {
+void LaplacianPpe::numberRows(const PpeProblem& pb) {
   const auto& pos = pb.parts.pos;
   const std::size_t n = pos.size();
   row_of_.assign(n, -1);
@@ -75,7 +75,7 @@ void MixedSourcePpe::numberRows(const PpeProblem& pb) {
   for (long r = 0; r < rows; ++r) row_of_[row_particle_[r]] = std::int32_t(r);
 }
 
-void MixedSourcePpe::assemble(const PpeProblem& pb) {
+void LaplacianPpe::assemble(const PpeProblem& pb) {
   const auto& parts = pb.parts;
   numberRows(pb);
   const int m = int(row_particle_.size());
@@ -125,8 +125,7 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
         rhsFixed += wij * parts.p[j];
       }
     }
-    double rhs = rhsFixed - (1.0 - gamma_) * rho / dt * pb.divergence[i] +
-                 gamma_ * rho / (dt * dt) * (parts.n[i] - pb.c.n0) / pb.c.n0;
+    double rhs = rhsFixed - pb.source[i];
     if (pb.virtual_weight) {
       const double vw = lapCoef * (*pb.virtual_weight)[i];
       diag += vw;
@@ -139,7 +138,7 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
   }
 }
 
-Eigen::SparseMatrix<double, Eigen::RowMajor, int> MixedSourcePpe::matrix() const {
+Eigen::SparseMatrix<double, Eigen::RowMajor, int> LaplacianPpe::matrix() const {
   const int m = int(row_particle_.size());
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(2 * value_.size());
@@ -153,7 +152,7 @@ Eigen::SparseMatrix<double, Eigen::RowMajor, int> MixedSourcePpe::matrix() const
   return a;
 }
 
-PpeStats MixedSourcePpe::solve(const PpeProblem& pb, std::vector<double>& p) {
+PpeStats LaplacianPpe::solve(const PpeProblem& pb, std::vector<double>& p) {
   PpeStats st;
   auto t0 = std::chrono::steady_clock::now();
   assemble(pb);

@@ -7,10 +7,9 @@
 
 namespace overmps {
 
-/// The mixed-source PPE of the paper, eq. (9) (Tanaka & Masunaga 2010, Lee et al. 2011), with
-/// the Laplacian (7) and a quasi-compressibility term (Ikeda et al. 2001):
-///   2d/(lambda n0) sum_j (p_j - p_i) W_ij - rho kappa / dt^2 p_i
-///       = (1 - gamma) rho/dt <div u*>_i - gamma rho/dt^2 (n*_i - n0)/n0.
+/// The PPE with the Laplacian (7) and a quasi-compressibility term (Ikeda et al. 2001):
+///   2d/(lambda n0) sum_j (p_j - p_i) W_ij - rho kappa / dt^2 p_i = s_i,
+/// s_i the source of a SourceTerm strategy (PpeProblem::source; eq. (9) by default).
 /// Free-surface neighbours enter with p_j = 0, prescribed ones (PpeProblem::fixed) with their
 /// given p_j; dummy and dry wall neighbours do not enter. A prescribed particle is not an
 /// unknown (the caller clears its `unknown`), so it has no row and is in no aggregate.
@@ -18,14 +17,14 @@ namespace overmps {
 /// (JacobiCg), warm-started from the previous pressures, preconditioned by Jacobi plus a
 /// coarse correction over aggregates of the unknowns (CoarseCorrection): at 0.02 m on the
 /// Kleefsman scene 23 iterations instead of 100 (README, "Performance").
-class MixedSourcePpe : public PressureSolver {
+class LaplacianPpe : public PressureSolver {
  public:
   /// coarse_cell > 0: the aggregates are the unknowns in each cell of edge coarse_cell
   /// spacings, or of the larger edge at which full cells would number coarse_size; 0: Jacobi
   /// alone.
-  MixedSourcePpe(double gamma, double compressibility, double tolerance, int max_iterations,
-                 double coarse_cell = 0, double coarse_size = 2000)
-      : gamma_(gamma), kappa_(compressibility), tol_(tolerance), max_iter_(max_iterations),
+  LaplacianPpe(double compressibility, double tolerance, int max_iterations, double coarse_cell = 0,
+               double coarse_size = 2000)
+      : kappa_(compressibility), tol_(tolerance), max_iter_(max_iterations),
         coarse_cell_(coarse_cell), coarse_size_(coarse_size) {}
   PpeStats solve(const PpeProblem& problem, std::vector<double>& p) override;
 
@@ -42,7 +41,7 @@ class MixedSourcePpe : public PressureSolver {
   /// Row r <-> particle row_particle_[r]; two-level: grouped by aggregate (aggregate_start_).
   void numberRows(const PpeProblem& problem);
 
-  double gamma_, kappa_, tol_;
+  double kappa_, tol_;
   int max_iter_;
   double coarse_cell_, coarse_size_;
   std::vector<int> aggregate_start_;

@@ -1,0 +1,84 @@
+#include "pressure/PressureGradient.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <stdexcept>
+
+namespace overmps {
+
+PressureGradient::PressureGradient(const std::string& form, bool correction, double threshold)
+    : correction_(correction), threshold_(threshold) {
+  if (form == "minimum") ref_ = Reference::Minimum;
+  else if (form == "difference") ref_ = Reference::Self;
+  else if (form == "conservative") ref_ = Reference::Negative;
+  else throw std::invalid_argument("unknown gradient '" + form + "'");
+}
+
+void PressureGradient::prepare(const Particles& parts, const NeighborList& nl,
+                               const LevelConstants& c, const std::vector<double>& pair_w,
+                               const std::vector<std::int32_t>& fluid) {
+  if (!correction_) return;
+  m_.resize(parts.size());
+  const double full = c.n0 / LevelConstants::d;  // eigenvalues of the sum on a full lattice
+  const Mat3 plain = Mat3::Identity() / full;
+  const auto& x = parts.pos;
+  long count = 0;
+  const long nf = long(fluid.size());
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (long f = 0; f < nf; ++f) {
+    const std::size_t i = std::size_t(fluid[f]);
+    const auto row = nl.of(i);
+    const double* w = pair_w.data() + nl.start[i];
+    Mat3 s = Mat3::Zero();
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      const Vec3 r = x[row[k]] - x[i];
+      const double r2 = r.squaredNorm();
+      if (r2 <= 0 || w[k] <= 0) continue;
+      s.noalias() += (w[k] / r2) * r * r.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Mat3> eig;
+    eig.computeDirect(s);
+    if (eig.eigenvalues().minCoeff() > threshold_ * full) {
+      m_[i] = s.inverse();
+      ++count;
+    } else {
+      m_[i] = plain;
+    }
+  }
+  corrected_count_ = count;
+}
+
+Vec3 PressureGradient::withReference(const Particles& parts, const NeighborList& nl,
+                                     const LevelConstants& c, const double* w, std::size_t i,
+                                     double p_ref) const {
+  const auto& x = parts.pos;
+  const auto& p = parts.p;
+  const auto row = nl.of(i);
+  Vec3 s = Vec3::Zero();
+  for (std::size_t k = 0; k < row.size(); ++k) {
+    const auto j = row[k];
+    const Vec3 r = x[j] - x[i];
+    const double r2 = r.squaredNorm();
+    if (r2 <= 0) continue;
+    s += (p[j] - p_ref) / r2 * w[k] * r;
+  }
+  if (correction_) return m_[i] * s;
+  return LevelConstants::d / c.n0 * s;
+}
+
+Vec3 PressureGradient::at(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
+                          const double* w, std::size_t i) const {
+  const auto& p = parts.p;
+  double ref = p[i];
+  if (ref_ == Reference::Negative) {
+    ref = -p[i];
+  } else if (ref_ == Reference::Minimum) {
+    const auto& x = parts.pos;
+    const double re2 = c.w_n.re * c.w_n.re;
+    for (auto j : nl.of(i))
+      if ((x[j] - x[i]).squaredNorm() < re2) ref = std::min(ref, p[j]);
+  }
+  return withReference(parts, nl, c, w, i, ref);
+}
+
+}  // namespace overmps
