@@ -193,8 +193,9 @@ PpeStats Level::solvePressure(double dt) {
   const std::size_t n = parts_.size();
   unknown_.assign(n, 0);
   source_.assign(n, 0.0);
+  const bool wallRows = m_.wall->wallsAreUnknowns();
   for (auto i : rowIdx_)
-    if (!parts_.surface[i]) unknown_[i] = 1;
+    if (!parts_.surface[i] && (wallRows || parts_.kind[i] == Kind::Fluid)) unknown_[i] = 1;
   // Time-scale correction: the source acts over max(dt, l0/c) (numerics.pressure_wave_speed c),
   // so that the pressure answering a velocity jump does not grow as 1/dt.
   double dtSource = dt;
@@ -202,6 +203,8 @@ PpeStats Level::solvePressure(double dt) {
   m_.source->compute(SourceInput{parts_, nl_, c_, pairw_, rowIdx_, unknown_, dt, dtSource, phys_.density},
                      source_);
   PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, source_};
+  pb.mirror_solids = m_.wall->mirrorsSolids();
+  pb.gravity = phys_.gravity;
   if (c_.w_lap.re == c_.w_n.re) pb.pair_weights = &pairw_;
   if (hooks_ && hooks_->ppeCorrection(*this, vweight_, vpressure_)) {
     pb.virtual_weight = &vweight_;
@@ -221,17 +224,7 @@ PpeStats Level::solvePressure(double dt) {
     if (!unknown_[i]) parts_.p[i] = 0.0;
     else if (clamp && parts_.p[i] < 0) parts_.p[i] = 0.0;
   }
-  // A dummy particle takes the pressure of its wall particle, extrapolated hydrostatically:
-  // p_d = p_w + rho g.(r_d - r_w) when the wall is wet. Without the hydrostatic part the
-  // bottom fluid layer, which sees the first dummy layer, lacks support and sinks to the floor.
-  const Vec3 rg = phys_.density * phys_.gravity;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (parts_.kind[i] != Kind::Dummy) continue;
-    const auto w = parts_.wall_ref[i];
-    const double pw = w >= 0 ? parts_.p[w] : 0.0;
-    parts_.p[i] = pw > 0 ? std::max(0.0, pw + rg.dot(parts_.pos[i] - parts_.pos[w])) : 0.0;
-  }
+  m_.wall->assign(parts_, nl_, c_, need_, phys_.density, phys_.gravity);
   return st;
 }
 

@@ -12,6 +12,7 @@
 #include "regularisation/Regulariser.hpp"
 #include "scene/Scene.hpp"
 #include "surface/SurfaceDetector.hpp"
+#include "wall/WallPressure.hpp"
 
 namespace overmps {
 
@@ -57,6 +58,7 @@ class Level {
     std::unique_ptr<SourceTerm> source;
     std::unique_ptr<PressureGradient> gradient;
     std::vector<std::unique_ptr<Regulariser>> regularisers;
+    std::unique_ptr<WallPressure> wall;
   };
   Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics,
         const Box& bounds, Methods methods);

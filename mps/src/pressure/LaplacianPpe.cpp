@@ -115,6 +115,12 @@ void LaplacianPpe::assemble(const PpeProblem& pb) {
       const auto j = nbrs[k];
       const bool inSystem = row_of_[j] >= 0;
       const bool prescribed = !inSystem && pb.fixed && (*pb.fixed)[j];
+      if (pb.mirror_solids && !inSystem && !prescribed && parts.kind[j] != Kind::Fluid) {
+        // Neumann wall: the solid neighbour mirrors p_i hydrostatically, a known difference.
+        const double wij = lapCoef * (stored ? stored[k] : pb.c.w_lap((parts.pos[j] - xi).norm()));
+        rhsFixed += wij * rho * pb.gravity.dot(parts.pos[j] - xi);
+        continue;
+      }
       if (!inSystem && !prescribed && !parts.surface[j]) continue;  // dummy or dry wall
       const double wij = lapCoef * (stored ? stored[k] : pb.c.w_lap((parts.pos[j] - xi).norm()));
       diag += wij;

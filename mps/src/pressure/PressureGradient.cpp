@@ -6,8 +6,9 @@
 
 namespace overmps {
 
-PressureGradient::PressureGradient(const std::string& form, bool correction, double threshold)
-    : correction_(correction), threshold_(threshold) {
+PressureGradient::PressureGradient(const std::string& form, bool correction, double threshold,
+                                   int solids, const Vec3& rho_g)
+    : correction_(correction), solids_(solids), rho_g_(rho_g), threshold_(threshold) {
   if (form == "minimum") ref_ = Reference::Minimum;
   else if (form == "difference") ref_ = Reference::Self;
   else if (form == "conservative") ref_ = Reference::Negative;
@@ -52,7 +53,6 @@ Vec3 PressureGradient::withReference(const Particles& parts, const NeighborList&
                                      const LevelConstants& c, const double* w, std::size_t i,
                                      double p_ref) const {
   const auto& x = parts.pos;
-  const auto& p = parts.p;
   const auto row = nl.of(i);
   Vec3 s = Vec3::Zero();
   for (std::size_t k = 0; k < row.size(); ++k) {
@@ -60,7 +60,7 @@ Vec3 PressureGradient::withReference(const Particles& parts, const NeighborList&
     const Vec3 r = x[j] - x[i];
     const double r2 = r.squaredNorm();
     if (r2 <= 0) continue;
-    s += (p[j] - p_ref) / r2 * w[k] * r;
+    s += (value(parts, i, j) - p_ref) / r2 * w[k] * r;
   }
   if (correction_) return m_[i] * s;
   return LevelConstants::d / c.n0 * s;
@@ -76,7 +76,7 @@ Vec3 PressureGradient::at(const Particles& parts, const NeighborList& nl, const 
     const auto& x = parts.pos;
     const double re2 = c.w_n.re * c.w_n.re;
     for (auto j : nl.of(i))
-      if ((x[j] - x[i]).squaredNorm() < re2) ref = std::min(ref, p[j]);
+      if ((x[j] - x[i]).squaredNorm() < re2) ref = std::min(ref, value(parts, i, j));
   }
   return withReference(parts, nl, c, w, i, ref);
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,15 @@ using Mat3 = Eigen::Matrix3d;
 /// M_i = d/n0 I without correction; with it M_i = C_i = [sum_j W_ij r_ij (x) r_ij / |r_ij|^2]^-1,
 /// which makes "difference" exact for a linear field on any neighbourhood; where the
 /// neighbourhood is too thin for C_i (its smallest eigenvalue below threshold times the full
-/// lattice's n0/d: a sheet, a splash) the uncorrected M_i is kept.
+/// lattice's n0/d: a sheet, a splash) the uncorrected M_i is kept. With mirrored solids (a
+/// Neumann wall) a wall or dummy neighbour counts as p_j = p_i + rho g.(r_j - r_i).
 class PressureGradient {
  public:
   enum class Reference { Minimum, Self, Negative };
-  PressureGradient(const std::string& form, bool correction, double threshold);
+  /// solids: how a wall or dummy neighbour's pressure enters (0: as it is, 1: the hydrostatic
+  /// mirror p_i + rho g.(r_j - r_i), 2: the larger of the two).
+  PressureGradient(const std::string& form, bool correction, double threshold, int solids = 0,
+                   const Vec3& rho_g = Vec3::Zero());
 
   /// C_i (or the uncorrected d/n0 I) of every particle listed, from the stored pair weights.
   void prepare(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
@@ -40,8 +45,16 @@ class PressureGradient {
   long correctedCount() const { return corrected_count_; }
 
  private:
+  /// p_j as the gradient at i sees it.
+  double value(const Particles& parts, std::size_t i, std::size_t j) const {
+    if (solids_ == 0 || parts.kind[j] == Kind::Fluid) return parts.p[j];
+    const double mirror = parts.p[i] + rho_g_.dot(parts.pos[j] - parts.pos[i]);
+    return solids_ == 1 ? mirror : std::max(mirror, parts.p[j]);
+  }
   Reference ref_;
   bool correction_;
+  int solids_;
+  Vec3 rho_g_;
   double threshold_;
   std::vector<Mat3> m_;
   long corrected_count_ = 0;

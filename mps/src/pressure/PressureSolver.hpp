@@ -27,6 +27,10 @@ struct PpeProblem {
   /// Optional: particles with a prescribed pressure parts.p[j] (not unknowns), which enter
   /// their neighbours' rows as Dirichlet values, as free-surface neighbours do with p = 0.
   const std::vector<std::uint8_t>* fixed = nullptr;
+  /// Neumann walls: wall and dummy neighbours (not unknowns) enter a row with the mirrored
+  /// p_j = p_i + rho g.(r_j - r_i), a known term (wall/NeumannWall.hpp).
+  bool mirror_solids = false;
+  Vec3 gravity = Vec3::Zero();
 };
 
 struct PpeStats {

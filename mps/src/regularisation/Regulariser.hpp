@@ -48,6 +48,6 @@ class Regulariser {
 double applyCorrection(RegulariseContext& ctx, bool move_with_velocity, bool change_velocity);
 
 /// The regularisers a scene asks for, in the order they run.
-std::vector<std::unique_ptr<Regulariser>> makeRegularisers(const Numerics& n);
+std::vector<std::unique_ptr<Regulariser>> makeRegularisers(const Scene& scene);
 
 }  // namespace overmps

@@ -4,6 +4,7 @@
 #include "regularisation/DynamicStabilisation.hpp"
 #include "regularisation/ParticleShifting.hpp"
 #include "regularisation/Regulariser.hpp"
+#include "wall/WallGuard.hpp"
 
 namespace overmps {
 
@@ -28,13 +29,16 @@ double applyCorrection(RegulariseContext& ctx, bool move_with_velocity, bool cha
   return ctx.mass * de;
 }
 
-std::vector<std::unique_ptr<Regulariser>> makeRegularisers(const Numerics& n) {
+std::vector<std::unique_ptr<Regulariser>> makeRegularisers(const Scene& scene) {
+  const Numerics& n = scene.numerics;
   std::vector<std::unique_ptr<Regulariser>> r;
   if (n.collision_distance > 0)
     r.push_back(std::make_unique<Collisions>(n.collision_distance, n.restitution));
   if (n.ds_distance > 0) r.push_back(std::make_unique<DynamicStabilisation>(n.ds_distance));
   if (n.shifting != "none")
     r.push_back(std::make_unique<ParticleShifting>(n.shifting == "optimised", n.shifting_coefficient));
+  if (n.wall_distance > 0)  // last: nothing after it moves a particle
+    r.push_back(std::make_unique<WallGuard>(scene.tank, scene.open_top, scene.obstacles, n.wall_distance));
   return r;
 }
 

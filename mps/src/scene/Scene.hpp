@@ -72,6 +72,13 @@ struct Numerics {
   std::string shifting = "none";
   /// A of the shifting's diffusion coefficient D = A l0 |u| dt (Skillen et al. 2013).
   double shifting_coefficient = 2.0;
+  /// Wall and dummy pressures: "ppe" (wall particles solve the PPE, dummies extrapolate them)
+  /// or "neumann" (solid neighbours mirror the fluid's pressure hydrostatically)
+  /// (wall/WallPressure.hpp).
+  std::string wall_pressure = "ppe";
+  /// In spacings; > 0: fluid particle centres are kept this far from the tank's and the
+  /// obstacles' faces, the velocity into a face removed (wall/WallGuard.hpp); 0: off.
+  double wall_distance = 0.0;
 };
 
 /// A region of interest with finer particles (section 3 of the paper).

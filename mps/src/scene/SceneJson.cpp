@@ -55,7 +55,9 @@ nlohmann::ordered_json sceneToJson(const Scene& s) {
                    {"pressure_wave_speed", n.pressure_wave_speed},
                    {"ds_distance", n.ds_distance},
                    {"shifting", n.shifting},
-                   {"shifting_coefficient", n.shifting_coefficient}};
+                   {"shifting_coefficient", n.shifting_coefficient},
+                   {"wall_pressure", n.wall_pressure},
+                   {"wall_distance", n.wall_distance}};
   if (s.overlap)
     j["overlap"] = {{"spacing", s.overlap->spacing},      {"region", box(s.overlap->region)},
                     {"band_layers", s.overlap->band_layers}, {"chi0", s.overlap->chi0},

@@ -39,7 +39,7 @@ void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
                "collision_distance", "restitution", "wall_layers", "clamp_negative_pressure",
                "max_speed", "max_lost_fraction", "probe_radius", "sort_interval", "gradient", "ppe_coarse_cell",
                "ppe_coarse_size", "gradient_correction", "gradient_correction_threshold", "source",
-               "pressure_wave_speed", "ds_distance", "shifting", "shifting_coefficient"});
+               "pressure_wave_speed", "ds_distance", "shifting", "shifting_coefficient", "wall_pressure", "wall_distance"});
   auto get = [&](const char* key, double& v, auto check) {
     if (n[key]) v = (r.*check)(n[key], k + "." + key);
   };
@@ -92,6 +92,12 @@ void readNumerics(const SceneReader& r, const YAML::Node& n, Numerics& num) {
       r.fail(n["shifting"], k + ".shifting", "must be 'none', 'fickian' or 'optimised'");
   }
   get("shifting_coefficient", num.shifting_coefficient, &SceneReader::nonNegative);
+  if (n["wall_distance"]) num.wall_distance = r.inRange(n["wall_distance"], k + ".wall_distance", 0.0, 0.5);
+  if (n["wall_pressure"]) {
+    num.wall_pressure = r.string(n["wall_pressure"], k + ".wall_pressure");
+    if (num.wall_pressure != "ppe" && num.wall_pressure != "pushing" && num.wall_pressure != "neumann")
+      r.fail(n["wall_pressure"], k + ".wall_pressure", "must be 'ppe', 'pushing' or 'neumann'");
+  }
   if (num.gamma > 1) r.fail(n["gamma"], k + ".gamma", "must lie in [0, 1]");
   if (num.max_lost_fraction > 1) r.fail(n["max_lost_fraction"], k + ".max_lost_fraction", "must lie in [0, 1]");
   if (num.ppe_coarse_cell > 0 && num.ppe_coarse_cell < 1)

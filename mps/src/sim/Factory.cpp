@@ -24,9 +24,11 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
                                               n.ppe_coarse_cell, n.ppe_coarse_size);
   m.surface = std::make_unique<AsymmetrySurfaceDetector>(n.surface_threshold, n.surface_density_ratio);
   m.source = makeSourceTerm(n.source, n.gamma);
+  m.wall = makeWallPressure(n.wall_pressure);
   m.gradient = std::make_unique<PressureGradient>(n.gradient, n.gradient_correction,
-                                                  n.gradient_correction_threshold);
-  m.regularisers = makeRegularisers(n);
+                                                  n.gradient_correction_threshold,
+                                                  int(m.wall->inGradient()), scene.density * scene.gravity);
+  m.regularisers = makeRegularisers(scene);
   return std::make_unique<Level>(generateParticles(g), spacing,
                                  Level::Physics{scene.density, scene.viscosity, scene.gravity}, n,
                                  levelBounds(scene, spacing), std::move(m));

@@ -42,12 +42,13 @@ void Simulation::recordDiagnostics() {
   if (scene_.diagnostics_interval <= 0) return;
   const auto& p = coarse_->particles();
   const double m = coarse_->mass();
-  double ke = 0, pe = 0;
+  double ke = 0, pe = 0, u2 = 0;
   std::vector<double> xs;
   xs.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     ke += 0.5 * m * p.vel[i].squaredNorm();
+    u2 = std::max(u2, p.vel[i].squaredNorm());
     pe -= m * scene_.gravity.dot(p.pos[i]);
     xs.push_back(p.pos[i].x());
   }
@@ -60,7 +61,8 @@ void Simulation::recordDiagnostics() {
     hi = xs[xs.size() - 1 - k];
   }
   const auto& e = stats_.energy;
-  stats_.diagnostics.push_back({time_, ke, pe, e.viscous, e.collisions, e.pressure, e.regularisation, lo, hi});
+  stats_.diagnostics.push_back(
+      {time_, ke, pe, e.viscous, e.collisions, e.pressure, e.regularisation, lo, hi, std::sqrt(u2)});
   stats_.next_diagnostics = time_ + scene_.diagnostics_interval;
 }
 

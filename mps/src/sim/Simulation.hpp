@@ -41,10 +41,11 @@ struct Strays {
 /// (J, potential from z = 0); the energy the viscous term, the collisions, the pressure
 /// correction and the other regularisers changed it by so far (J); the fluid's extent in x
 /// (the 0.1 % and 99.9 % quantiles of the fluid particles' x, so a lone spray particle does
-/// not count: the leading edges of a dam break).
-inline constexpr std::size_t kDiagnosticsColumns = 9;
+/// not count: the leading edges of a dam break); the largest fluid speed (m/s).
+inline constexpr std::size_t kDiagnosticsColumns = 10;
 inline const char* const kDiagnosticsNames[kDiagnosticsColumns] = {
-    "time", "kinetic", "potential", "viscous", "collisions", "pressure", "regularisation", "x_min", "x_max"};
+    "time", "kinetic", "potential", "viscous", "collisions", "pressure", "regularisation", "x_min", "x_max",
+    "max_speed"};
 
 /// Figures of a run, summed over its steps; written into run.json.
 struct RunStats {
