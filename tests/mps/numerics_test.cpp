@@ -132,7 +132,7 @@ TEST(PressureGradient, CorrectionIsExactForALinearFieldAtASurface) {
   Lattice l(half, 0);  // z <= 0: the layer z = 0 is the free surface
   const Vec3 a(300.0, -150.0, 9800.0);
   for (std::size_t i = 0; i < l.parts.size(); ++i) l.parts.p[i] = 5000.0 + a.dot(l.parts.pos[i]);
-  PressureGradient plain("difference", false, 0.2), corrected("difference", true, 0.2);
+  PressureGradient plain(Gradient::Difference, false, 0.2), corrected(Gradient::Difference, true, 0.2);
   plain.prepare(l.parts, l.nl, l.c, l.w, l.all);
   corrected.prepare(l.parts, l.nl, l.c, l.w, l.all);
   const std::size_t top = l.centre;  // (0, 0, 0) is on the surface layer
@@ -153,7 +153,7 @@ TEST(PressureGradient, ThinNeighbourhoodFallsBackToThePlainForm) {
   pair.p = {0.0, 1000.0};
   l.parts = pair;
   l.index();
-  PressureGradient plain("difference", false, 0.2), corrected("difference", true, 0.2);
+  PressureGradient plain(Gradient::Difference, false, 0.2), corrected(Gradient::Difference, true, 0.2);
   plain.prepare(l.parts, l.nl, l.c, l.w, l.all);
   corrected.prepare(l.parts, l.nl, l.c, l.w, l.all);
   EXPECT_EQ(corrected.correctedCount(), 0);

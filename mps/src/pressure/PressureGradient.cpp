@@ -6,13 +6,12 @@
 
 namespace overmps {
 
-PressureGradient::PressureGradient(const std::string& form, bool correction, double threshold,
+PressureGradient::PressureGradient(Gradient form, bool correction, double threshold,
                                    int solids, const Vec3& rho_g)
     : correction_(correction), solids_(solids), rho_g_(rho_g), threshold_(threshold) {
-  if (form == "minimum") ref_ = Reference::Minimum;
-  else if (form == "difference") ref_ = Reference::Self;
-  else if (form == "conservative") ref_ = Reference::Negative;
-  else throw std::invalid_argument("unknown gradient '" + form + "'");
+  ref_ = form == Gradient::Minimum ? Reference::Minimum
+         : form == Gradient::Difference ? Reference::Self
+                                        : Reference::Negative;
 }
 
 void PressureGradient::prepare(const Particles& parts, const NeighborList& nl,

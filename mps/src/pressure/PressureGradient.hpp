@@ -7,6 +7,7 @@
 #include "level/Particles.hpp"
 #include "neighbors/NeighborList.hpp"
 #include "operators/LevelConstants.hpp"
+#include "scene/Scene.hpp"
 
 namespace overmps {
 
@@ -28,7 +29,7 @@ class PressureGradient {
   enum class Reference { Minimum, Self, Negative };
   /// solids: how a wall or dummy neighbour's pressure enters (0: as it is, 1: the hydrostatic
   /// mirror p_i + rho g.(r_j - r_i), 2: the larger of the two).
-  PressureGradient(const std::string& form, bool correction, double threshold, int solids = 0,
+  PressureGradient(Gradient form, bool correction, double threshold, int solids = 0,
                    const Vec3& rho_g = Vec3::Zero());
 
   /// C_i (or the uncorrected d/n0 I) of every particle listed, from the stored pair weights.

@@ -47,11 +47,13 @@ void HighOrderSource::compute(const SourceInput& in, std::vector<double>& s) con
   }
 }
 
-std::unique_ptr<SourceTerm> makeSourceTerm(const std::string& name, double gamma) {
-  if (name == "mixed") return std::make_unique<MixedSource>(gamma);
-  if (name == "high_order") return std::make_unique<HighOrderSource>(false);
-  if (name == "high_order_ecs") return std::make_unique<HighOrderSource>(true);
-  throw std::invalid_argument("unknown source term '" + name + "'");
+std::unique_ptr<SourceTerm> makeSourceTerm(Source source, double gamma) {
+  switch (source) {
+    case Source::HighOrder: return std::make_unique<HighOrderSource>(false);
+    case Source::HighOrderEcs: return std::make_unique<HighOrderSource>(true);
+    case Source::Mixed: break;
+  }
+  return std::make_unique<MixedSource>(gamma);
 }
 
 }  // namespace overmps

@@ -7,6 +7,7 @@
 #include "level/Particles.hpp"
 #include "neighbors/NeighborList.hpp"
 #include "operators/LevelConstants.hpp"
+#include "scene/Scene.hpp"
 
 namespace overmps {
 
@@ -62,7 +63,7 @@ class HighOrderSource : public SourceTerm {
   bool ecs_;
 };
 
-/// numerics.source: "mixed", "high_order" or "high_order_ecs".
-std::unique_ptr<SourceTerm> makeSourceTerm(const std::string& name, double gamma);
+/// numerics.source.
+std::unique_ptr<SourceTerm> makeSourceTerm(Source source, double gamma);
 
 }  // namespace overmps

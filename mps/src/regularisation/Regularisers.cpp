@@ -35,8 +35,8 @@ std::vector<std::unique_ptr<Regulariser>> makeRegularisers(const Scene& scene) {
   if (n.collision_distance > 0)
     r.push_back(std::make_unique<Collisions>(n.collision_distance, n.restitution));
   if (n.ds_distance > 0) r.push_back(std::make_unique<DynamicStabilisation>(n.ds_distance));
-  if (n.shifting != "none")
-    r.push_back(std::make_unique<ParticleShifting>(n.shifting == "optimised", n.shifting_coefficient));
+  if (n.shifting != Shifting::None)
+    r.push_back(std::make_unique<ParticleShifting>(n.shifting == Shifting::Optimised, n.shifting_coefficient));
   if (n.wall_distance > 0)  // last: nothing after it moves a particle
     r.push_back(std::make_unique<WallGuard>(scene.tank, scene.open_top, scene.obstacles, n.wall_distance));
   return r;

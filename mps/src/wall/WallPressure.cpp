@@ -58,11 +58,13 @@ void PushingWall::assign(Particles& parts, const NeighborList&, const LevelConst
   }
 }
 
-std::unique_ptr<WallPressure> makeWallPressure(const std::string& name) {
-  if (name == "ppe") return std::make_unique<DummyLayerWall>();
-  if (name == "pushing") return std::make_unique<PushingWall>();
-  if (name == "neumann") return std::make_unique<NeumannWall>();
-  throw std::invalid_argument("unknown wall pressure '" + name + "'");
+std::unique_ptr<WallPressure> makeWallPressure(WallModel model) {
+  switch (model) {
+    case WallModel::Pushing: return std::make_unique<PushingWall>();
+    case WallModel::Neumann: return std::make_unique<NeumannWall>();
+    case WallModel::Ppe: break;
+  }
+  return std::make_unique<DummyLayerWall>();
 }
 
 }  // namespace overmps

@@ -7,6 +7,7 @@
 #include "level/Particles.hpp"
 #include "neighbors/NeighborList.hpp"
 #include "operators/LevelConstants.hpp"
+#include "scene/Scene.hpp"
 
 namespace overmps {
 
@@ -67,7 +68,7 @@ class PushingWall : public WallPressure {
               const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
 };
 
-/// numerics.wall_pressure: "ppe", "pushing" or "neumann".
-std::unique_ptr<WallPressure> makeWallPressure(const std::string& name);
+/// numerics.wall_pressure.
+std::unique_ptr<WallPressure> makeWallPressure(WallModel model);
 
 }  // namespace overmps
