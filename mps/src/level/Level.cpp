@@ -126,7 +126,9 @@ std::pair<double, double> Level::explicitStep(double dt) {
   listParticles(false);  // births and removals since the last build change the indices
   dv_.resize(n);
   dx_.resize(n);
-  const bool viscous = phys_.viscosity > 0 && nl_.start.size() == n + 1;
+  // Artificial viscosity on the scale of the particles: nu_a = alpha l0 sqrt(|g| l0).
+  const double nu = phys_.viscosity + num_.artificial_viscosity * c_.l0 * std::sqrt(phys_.gravity.norm() * c_.l0);
+  const bool viscous = nu > 0 && nl_.start.size() == n + 1;
   const long nf = long(fluidIdx_.size());
   double work = 0, de = 0;
 #pragma omp parallel for schedule(static) reduction(+ : work)
@@ -134,7 +136,7 @@ std::pair<double, double> Level::explicitStep(double dt) {
     const std::size_t i = std::size_t(fluidIdx_[f]);
     Vec3 a = phys_.gravity;
     if (viscous) {
-      const Vec3 av = phys_.viscosity * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
+      const Vec3 av = nu * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
       a += av;
       work += (parts_.vel[i] + 0.5 * dt * a).dot(dt * av);
     }
@@ -194,16 +196,18 @@ PpeStats Level::solvePressure(double dt) {
   unknown_.assign(n, 0);
   source_.assign(n, 0.0);
   const bool wallRows = m_.wall->wallsAreUnknowns();
+  const bool spp = num_.free_surface == FreeSurface::SpacePotential;
   for (auto i : rowIdx_)
-    if (!parts_.surface[i] && (wallRows || parts_.kind[i] == Kind::Fluid)) unknown_[i] = 1;
+    if ((spp || !parts_.surface[i]) && (wallRows || parts_.kind[i] == Kind::Fluid)) unknown_[i] = 1;
   // Time-scale correction: the source acts over max(dt, l0/c) (numerics.pressure_wave_speed c),
   // so that the pressure answering a velocity jump does not grow as 1/dt.
   double dtSource = dt;
   if (num_.pressure_wave_speed > 0) dtSource = std::max(dt, c_.l0 / num_.pressure_wave_speed);
-  m_.source->compute(SourceInput{parts_, nl_, c_, pairw_, rowIdx_, unknown_, dt, dtSource, phys_.density},
+  m_.source->compute(SourceInput{parts_, nl_, c_, pairw_, rowIdx_, unknown_, dt, dtSource, phys_.density, spp},
                      source_);
   PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, source_};
   pb.mirror_solids = m_.wall->mirrorsSolids();
+  pb.space_potential = spp;
   pb.gravity = phys_.gravity;
   if (c_.w_lap.re == c_.w_n.re) pb.pair_weights = &pairw_;
   if (hooks_ && hooks_->ppeCorrection(*this, vweight_, vpressure_)) {

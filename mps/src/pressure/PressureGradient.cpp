@@ -7,11 +7,25 @@
 namespace overmps {
 
 PressureGradient::PressureGradient(Gradient form, bool correction, double threshold,
-                                   int solids, const Vec3& rho_g)
-    : correction_(correction), solids_(solids), rho_g_(rho_g), threshold_(threshold) {
+                                   int solids, const Vec3& rho_g, bool space_potential)
+    : correction_(correction), solids_(solids), spp_(space_potential), rho_g_(rho_g), threshold_(threshold) {
   ref_ = form == Gradient::Minimum ? Reference::Minimum
          : form == Gradient::Difference ? Reference::Self
                                         : Reference::Negative;
+}
+
+std::pair<Vec3, double> PressureGradient::atmosphere(const Particles& parts, const NeighborList& nl,
+                                                     const LevelConstants& c, const double* w,
+                                                     std::size_t i) const {
+  if (!spp_ || parts.n[i] >= c.n0) return {Vec3::Zero(), 0.0};
+  const auto& x = parts.pos;
+  const auto row = nl.of(i);
+  Vec3 centroid = Vec3::Zero();
+  for (std::size_t k = 0; k < row.size(); ++k) centroid += w[k] * (x[row[k]] - x[i]);
+  const double len = centroid.norm();
+  if (len <= 0) return {Vec3::Zero(), 0.0};
+  const double weight = c.w_n(0.5 * c.l0) * std::min(1.0, 2.0 * (c.n0 - parts.n[i]) / c.n0);
+  return {-0.5 * c.l0 / len * centroid, weight};
 }
 
 void PressureGradient::prepare(const Particles& parts, const NeighborList& nl,
@@ -35,6 +49,10 @@ void PressureGradient::prepare(const Particles& parts, const NeighborList& nl,
       const double r2 = r.squaredNorm();
       if (r2 <= 0 || w[k] <= 0) continue;
       s.noalias() += (w[k] / r2) * r * r.transpose();
+    }
+    if (spp_) {
+      const auto [r, wa] = atmosphere(parts, nl, c, w, i);
+      if (wa > 0) s.noalias() += (wa / r.squaredNorm()) * r * r.transpose();
     }
     Eigen::SelfAdjointEigenSolver<Mat3> eig;
     eig.computeDirect(s);
@@ -61,6 +79,10 @@ Vec3 PressureGradient::withReference(const Particles& parts, const NeighborList&
     if (r2 <= 0) continue;
     s += (value(parts, i, j) - p_ref) / r2 * w[k] * r;
   }
+  if (spp_) {
+    const auto [r, wa] = atmosphere(parts, nl, c, w, i);
+    if (wa > 0) s += (0.0 - p_ref) / r.squaredNorm() * wa * r;
+  }
   if (correction_) return m_[i] * s;
   return LevelConstants::d / c.n0 * s;
 }
@@ -76,6 +98,7 @@ Vec3 PressureGradient::at(const Particles& parts, const NeighborList& nl, const 
     const double re2 = c.w_n.re * c.w_n.re;
     for (auto j : nl.of(i))
       if ((x[j] - x[i]).squaredNorm() < re2) ref = std::min(ref, value(parts, i, j));
+    if (spp_ && parts.n[i] < c.n0) ref = std::min(ref, 0.0);
   }
   return withReference(parts, nl, c, w, i, ref);
 }

@@ -29,8 +29,11 @@ class PressureGradient {
   enum class Reference { Minimum, Self, Negative };
   /// solids: how a wall or dummy neighbour's pressure enters (0: as it is, 1: the hydrostatic
   /// mirror p_i + rho g.(r_j - r_i), 2: the larger of the two).
+  /// space_potential: a particle short of n0 sees the atmosphere as a neighbour at p = 0, half
+  /// a spacing out along the normal -sum_j W_ij r_ij / |.|, weighted W(l0/2) min(1, 2 (n0 - n_i)
+  /// / n0): it completes the corrective matrix at a free surface and counts for the minimum.
   PressureGradient(Gradient form, bool correction, double threshold, int solids = 0,
-                   const Vec3& rho_g = Vec3::Zero());
+                   const Vec3& rho_g = Vec3::Zero(), bool space_potential = false);
 
   /// C_i (or the uncorrected d/n0 I) of every particle listed, from the stored pair weights.
   void prepare(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
@@ -52,9 +55,14 @@ class PressureGradient {
     const double mirror = parts.p[i] + rho_g_.dot(parts.pos[j] - parts.pos[i]);
     return solids_ == 1 ? mirror : std::max(mirror, parts.p[j]);
   }
+  /// The virtual atmosphere neighbour of i (offset, weight); weight 0 when i's neighbourhood is
+  /// full or space potential is off.
+  std::pair<Vec3, double> atmosphere(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
+                                     const double* w, std::size_t i) const;
   Reference ref_;
   bool correction_;
   int solids_;
+  bool spp_;
   Vec3 rho_g_;
   double threshold_;
   std::vector<Mat3> m_;

@@ -30,6 +30,9 @@ struct PpeProblem {
   /// Neumann walls: wall and dummy neighbours (not unknowns) enter a row with the mirrored
   /// p_j = p_i + rho g.(r_j - r_i), a known term (wall/NeumannWall.hpp).
   bool mirror_solids = false;
+  /// Space potential (numerics.free_surface): every row with a thin neighbourhood gets a
+  /// virtual neighbour at p = 0 of weight spp_scale max(0, n0 - n_i) (LevelConstants).
+  bool space_potential = false;
   Vec3 gravity = Vec3::Zero();
 };
 

@@ -22,6 +22,9 @@ struct SourceInput {
   double dt;         ///< the step
   double dt_source;  ///< the time scale of the source: dt, or longer (time-scale correction)
   double density;
+  /// Space potential: a neighbourhood short of n0 is the free surface's, not an expansion: the
+  /// density error counts only where n > n0.
+  bool compression_only = false;
 };
 
 /// Strategy for the right-hand side s_i of the PPE  <lap p>_i - rho kappa/dt^2 p_i = s_i,

@@ -23,6 +23,7 @@ enum class Gradient { Minimum, Conservative, Difference };  ///< numerics.gradie
 enum class Source { Mixed, HighOrder, HighOrderEcs };       ///< numerics.source
 enum class Shifting { None, Fickian, Optimised };           ///< numerics.shifting
 enum class WallModel { Ppe, Pushing, Neumann };             ///< numerics.wall_pressure
+enum class FreeSurface { Dirichlet, SpacePotential };       ///< numerics.free_surface
 enum class BandGradient { Difference, Conservative };       ///< overlap.gradient
 enum class VirtualNeighbour { Cell, Centroid };             ///< overlap.virtual_neighbour
 enum class Band { Buffer, Paper };                           ///< overlap.band
@@ -99,6 +100,14 @@ struct Numerics {
   /// In spacings; > 0: fluid particle centres are kept this far from the tank's and the
   /// obstacles' faces, the velocity into a face removed (wall/WallGuard.hpp); 0: off.
   double wall_distance = 0.0;
+  /// The free-surface condition: "dirichlet" (p = 0 on the particles the detector flags, eq.
+  /// (11)) or "space_potential" (every particle solves the PPE; a thin neighbourhood gets a
+  /// virtual neighbour at p = 0 for its missing weight, after Tsuruta et al. 2015, scaled so that
+  /// p = 0 lies half a spacing above a flat surface layer; LevelConstants::spp_scale).
+  FreeSurface free_surface = FreeSurface::Dirichlet;
+  /// alpha of an artificial viscosity nu_a = alpha l0 sqrt(|g| l0) added to the physical one
+  /// (it damps the modes of a particle's size); 0: off.
+  double artificial_viscosity = 0.0;
 };
 
 /// A region of interest with finer particles (section 3 of the paper).

@@ -142,6 +142,10 @@ std::vector<SceneKey> makeTable() {
        "walls: solve the PPE; the same, never pulling; mirror the fluid's pressure (Neumann)"},
       {"numerics.wall_distance", SCENE_FIELD(numerics.wall_distance), closed(0, 0.5), "spacings",
        "fluid centres kept this far from the walls' faces, velocity into them removed; 0: off"},
+      {"numerics.artificial_viscosity", SCENE_FIELD(numerics.artificial_viscosity), nonNegative(), "",
+       "alpha of an added viscosity alpha l0 sqrt(|g| l0); 0: off"},
+      {"numerics.free_surface", SCENE_CHOICE(numerics.free_surface, "dirichlet", "space_potential"), any(), "",
+       "p = 0 on flagged surface particles; every particle in the PPE, a virtual p = 0 neighbour for missing weight"},
 
       {"overlap", kOverlap, any(), "", "a finer region (section 3 of the paper); absent: uniform"},
       {"overlap.spacing", SCENE_FIELD(overlap->spacing), positive(), "m", "fine particle spacing", true},
