@@ -219,7 +219,9 @@ TEST(SceneKeys, ModesAreWordsOfTheTable) {
       EXPECT_NE(std::string(e.what()).find("must be '" + c->choices[0] + "'"), std::string::npos) << e.what();
     }
   }
-  EXPECT_EQ(modes, 5);  // numerics.gradient, output.vtk_precision, overlap.gradient, .virtual_neighbour, .band
+  // numerics.gradient, .source, .shifting, .wall_pressure, .free_surface, output.vtk_precision,
+  // overlap.gradient, .virtual_neighbour, .band
+  EXPECT_EQ(modes, 9);
   EXPECT_EQ(loadSceneFromString(kGood, "g.yaml", {"numerics.gradient=conservative"}).numerics.gradient,
             Gradient::Conservative);
 }

@@ -17,10 +17,15 @@
 using namespace overmps;
 
 namespace {
+// The steps fail under the plain method (Dirichlet surface, no artificial viscosity, no wall
+// guard); the default numerics keep the water in the tank and slow through a 0.1 s step.
+const std::vector<std::string> kPlain{"numerics.free_surface=dirichlet", "numerics.artificial_viscosity=0",
+                                      "numerics.wall_distance=0"};
+
 Scene scene(const std::string& name) {
-  return loadScene(std::string(OVERMPS_CASES) + "/" + name + ".yaml",
-                   name == "hydrostatic-overlap" ? std::vector<std::string>{"overlap.max_dt=0.2"}
-                                                 : std::vector<std::string>{});
+  std::vector<std::string> sets = kPlain;
+  if (name == "hydrostatic-overlap") sets.push_back("overlap.max_dt=0.2");
+  return loadScene(std::string(OVERMPS_CASES) + "/" + name + ".yaml", sets);
 }
 
 /// Everything the next steps depend on, as a checkpoint holds it.
@@ -97,7 +102,9 @@ TEST(StepFailure, TheRunGoesOnAsIfTheStepHadNotBeenTried) {
 // speed it reached and the first particle it took through a wall, and the state before it.
 TEST(StepFailure, RunJsonReportsTheStepUndone) {
   const support::TempDir dir("overmps_step");
-  Scene s = loadScene(std::string(OVERMPS_CASES) + "/hydrostatic.yaml", {"time.max_dt=0.2", "time.courant=1", "output.vtk_interval=0"});
+  std::vector<std::string> sets = kPlain;
+  sets.insert(sets.end(), {"time.max_dt=0.2", "time.courant=1", "output.vtk_interval=0"});
+  Scene s = loadScene(std::string(OVERMPS_CASES) + "/hydrostatic.yaml", sets);
   Simulation sim(s);
   EXPECT_EQ(sim.run(dir.path(), 1.0, {}), Simulation::Outcome::Diverged);
   const auto j = support::readJson(dir / "run.json");

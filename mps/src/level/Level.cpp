@@ -126,9 +126,12 @@ std::pair<double, double> Level::explicitStep(double dt) {
   listParticles(false);  // births and removals since the last build change the indices
   dv_.resize(n);
   dx_.resize(n);
-  // Artificial viscosity on the scale of the particles: nu_a = alpha l0 sqrt(|g| l0).
-  const double nu = phys_.viscosity + num_.artificial_viscosity * c_.l0 * std::sqrt(phys_.gravity.norm() * c_.l0);
-  const bool viscous = nu > 0 && nl_.start.size() == n + 1;
+  // Artificial viscosity on the scale of the particles, nu_a = alpha l0 sqrt(|g| l0), with the
+  // walls or among fluid particles only.
+  const double nuA = num_.artificial_viscosity * c_.l0 * std::sqrt(phys_.gravity.norm() * c_.l0);
+  const bool atWalls = num_.artificial_viscosity_at_walls;
+  const double nu = phys_.viscosity + (atWalls ? nuA : 0.0);
+  const bool viscous = (nu > 0 || nuA > 0) && nl_.start.size() == n + 1;
   const long nf = long(fluidIdx_.size());
   double work = 0, de = 0;
 #pragma omp parallel for schedule(static) reduction(+ : work)
@@ -136,7 +139,8 @@ std::pair<double, double> Level::explicitStep(double dt) {
     const std::size_t i = std::size_t(fluidIdx_[f]);
     Vec3 a = phys_.gravity;
     if (viscous) {
-      const Vec3 av = nu * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
+      Vec3 av = nu * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
+      if (nuA > 0 && !atWalls) av += nuA * ops::laplacianAmongFluid(parts_, parts_.vel, nl_, c_, i);
       a += av;
       work += (parts_.vel[i] + 0.5 * dt * a).dot(dt * av);
     }

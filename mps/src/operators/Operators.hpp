@@ -62,6 +62,16 @@ inline Vec3 laplacian(const std::vector<Vec3>& x, const std::vector<Vec3>& phi,
   return 2.0 * LevelConstants::d / (c.n0_lap * c.lambda) * s;
 }
 
+/// Laplacian of a vector field, eq. (8), over the fluid neighbours only: the artificial
+/// viscosity damps particle-scale noise inside the water and must not add wall friction.
+inline Vec3 laplacianAmongFluid(const Particles& parts, const std::vector<Vec3>& phi,
+                                const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+  Vec3 s = Vec3::Zero();
+  for (auto j : nl.of(i))
+    if (parts.kind[j] == Kind::Fluid) s += (phi[j] - phi[i]) * c.w_lap((parts.pos[j] - parts.pos[i]).norm());
+  return 2.0 * LevelConstants::d / (c.n0_lap * c.lambda) * s;
+}
+
 /// Laplacian of a scalar field, eq. (7).
 inline double laplacian(const std::vector<Vec3>& x, const std::vector<double>& phi,
                         const NeighborList& nl, const LevelConstants& c, std::size_t i) {

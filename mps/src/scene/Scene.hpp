@@ -99,15 +99,18 @@ struct Numerics {
   WallModel wall_pressure = WallModel::Ppe;
   /// In spacings; > 0: fluid particle centres are kept this far from the tank's and the
   /// obstacles' faces, the velocity into a face removed (wall/WallGuard.hpp); 0: off.
-  double wall_distance = 0.0;
+  double wall_distance = 0.25;
   /// The free-surface condition: "dirichlet" (p = 0 on the particles the detector flags, eq.
   /// (11)) or "space_potential" (every particle solves the PPE; a thin neighbourhood gets a
   /// virtual neighbour at p = 0 for its missing weight, after Tsuruta et al. 2015, scaled so that
   /// p = 0 lies half a spacing above a flat surface layer; LevelConstants::spp_scale).
-  FreeSurface free_surface = FreeSurface::Dirichlet;
+  FreeSurface free_surface = FreeSurface::SpacePotential;
   /// alpha of an artificial viscosity nu_a = alpha l0 sqrt(|g| l0) added to the physical one
   /// (it damps the modes of a particle's size); 0: off.
-  double artificial_viscosity = 0.0;
+  double artificial_viscosity = 0.2;
+  /// The artificial viscosity also between fluid and wall particles (a wall friction). Measured
+  /// (docs/validation.md): with it the P1 peak and still water are closer, without it H4 is.
+  bool artificial_viscosity_at_walls = true;
 };
 
 /// A region of interest with finer particles (section 3 of the paper).

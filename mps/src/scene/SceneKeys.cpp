@@ -127,7 +127,7 @@ std::vector<SceneKey> makeTable() {
       {"numerics.gradient_correction", SCENE_FIELD(numerics.gradient_correction), any(), "",
        "the gradient times the corrective matrix (Khayyer & Gotoh 2011): exact for linear fields"},
       {"numerics.gradient_correction_threshold", SCENE_FIELD(numerics.gradient_correction_threshold),
-       closed(1e-6, 1), "", "the corrective matrix only where its smallest eigenvalue exceeds this times the lattice's"},
+       open(0, 1), "", "the corrective matrix only where its smallest eigenvalue exceeds this times the lattice's"},
       {"numerics.source", SCENE_CHOICE(numerics.source, "mixed", "high_order", "high_order_ecs"), any(), "",
        "PPE source: eq. (9); Dn/Dt from the kernel (Khayyer & Gotoh 2009); with error compensation (2011)"},
       {"numerics.pressure_wave_speed", SCENE_FIELD(numerics.pressure_wave_speed), nonNegative(), "m/s",
@@ -144,6 +144,8 @@ std::vector<SceneKey> makeTable() {
        "fluid centres kept this far from the walls' faces, velocity into them removed; 0: off"},
       {"numerics.artificial_viscosity", SCENE_FIELD(numerics.artificial_viscosity), nonNegative(), "",
        "alpha of an added viscosity alpha l0 sqrt(|g| l0); 0: off"},
+      {"numerics.artificial_viscosity_at_walls", SCENE_FIELD(numerics.artificial_viscosity_at_walls), any(), "",
+       "the artificial viscosity also between fluid and wall particles (a wall friction)"},
       {"numerics.free_surface", SCENE_CHOICE(numerics.free_surface, "dirichlet", "space_potential"), any(), "",
        "p = 0 on flagged surface particles; every particle in the PPE, a virtual p = 0 neighbour for missing weight"},
 
