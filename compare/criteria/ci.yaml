@@ -3,53 +3,57 @@
 #   interFoam at 0.04 m (np 1) to 0.6 s, overmps-compare against the experiment.
 # Metric definitions: compare/README.md. All windows end at 0.6 s (the runs' end).
 #
-# THE THRESHOLDS WERE SET FROM ONE MEASUREMENT: 2026-12-12, binaries of build-ci/ built
-# from the working tree at commit fed843d (plus the solver developer's uncommitted mps/
-# changes of that moment: overlap work in progress), 1 thread, deterministic.
-# At that time the MPS P1 had a spike of 6.2x the measured peak and the still-water
-# stability was being worked on, so the P1 peak-magnitude bounds are deliberately loose;
-# the impact-window error and the timings carry the check.
-# Re-run at commit 774734a (new defaults: radius 2.5, minimum gradient), same day: all 16
-# pass, 126 s wall; P1 peak ratio 3.48, onset +0.0479 s, peak time +0.0430 s, window MAE
-# 0.531; H2 NMAE vs exp 0.0766, vs VOF 0.0735, arrival +0.0483 s; surface mean 0.0173 m,
-# p95 0.0453 m, depth 0.0208 m; fluid volume -0.12 %. The bounds were left as set.
-# RE-MEASURE AND RESET THEM WHEN THE NUMERICS CHANGE (run the test with KEEP_CI_TEST=1
-# and read <tmp>/report/metrics.json). Each line: measured value -> bound (margin).
-# Without OpenFOAM, tests/ci/ci_compare.sh drops the vof / vs_vof / surface lines.
+# RE-MEASURED 2026-12-17 for the numerics defaults of issue 12 (space-potential free surface,
+# artificial viscosity 0.2, wall guard 0.25; docs/validation.md "Numerics: the variants"):
+#   overmps run mps/cases/kleefsman-uni-coarse.yaml --out M --end-time 0.6 --threads 1 \
+#       --set output.vtk_interval=0.02
+#   overmps-compare --mps M --vof V --exp test_case_2_exp_data.dat --out R --criteria this
+# (V: interFoam at 0.04 m; the vof.* lines keep the values they were set from on 2026-12-12.)
+# The run is deterministic on one thread. Each MPS bound sits around the new value, tighter
+# than before where the value improved (P1 peak, impact window, surface), and LOOSER for H2
+# against the experiment over 0-0.6 s (0.11 -> 0.16): the defaults' front reaches H2 58 ms
+# late, the plain method's 48 ms (its NMAE 0.076); that regression is reported in the closing
+# note of issue 12, not hidden. RE-MEASURE AND RESET THEM WHEN THE NUMERICS CHANGE (run the
+# test with KEEP_TEST_DIRS=1 and read <tmp>/report/metrics.json). Each line: measured value ->
+# bound (margin). Without OpenFOAM, tests/ci/ci_compare.sh drops the vof / vs_vof / surface lines.
 
 # --- run status: the script fails on a non-zero exit (3 = diverged); a run that stopped
-#     early also ends before 0.6 s. Fluid volume: measured -9.5e-5 -> within +-1 %.
+#     early also ends before 0.6 s. Fluid volume: measured 0 (no loss) -> within +-1 %.
 runs.*.end_time: {min: 0.5999}
 runs.*.fluid_volume.rel_change: {min: -0.01, max: 0.01}
 vof.end_time: {min: 0.5999}
 
 # --- P1 (box front face, z = 0.021) against the experiment (onset 0.3934 s, peak
 #     11 239 Pa at 0.4150 s)
-# onset (1 kPa): measured +0.0457 s (MPS 0.4391 s) -> [-0.02, +0.07] (+-0.025 s around it, not before exp - 20 ms)
-runs.*.P1.vs_exp.onset_time_error: {min: -0.02, max: 0.07}
-# peak time: measured +0.0340 s (MPS 0.4490 s) -> [-0.02, +0.06] (+0.026 s)
-runs.*.P1.vs_exp.peak_time_error: {min: -0.02, max: 0.06}
-# peak magnitude, LOOSE: measured ratio 6.19 (69 519 Pa; peak_rel_error 5.19, the spike)
-#   -> ratio in [0.3, 8.0]: catches a lost impact or a much larger spike only
-runs.*.P1.vs_exp.peak_ratio: {min: 0.3, max: 8.0}
+# onset (1 kPa): measured +0.0584 s (MPS 0.4518 s) -> [+0.02, +0.08]
+runs.*.P1.vs_exp.onset_time_error: {min: 0.02, max: 0.08}
+# peak time: measured +0.0580 s (MPS 0.4730 s) -> [+0.02, +0.08]
+runs.*.P1.vs_exp.peak_time_error: {min: 0.02, max: 0.08}
+# peak magnitude: measured raw 17 067 Pa, ratio 1.518 to the measured raw peak (1 ms box mean
+#   17 019 Pa, ratio 1.536 to the measured box peak) -> ratios in [1.2, 1.9] (+-25 %)
+runs.*.P1.vs_exp.peak_ratio: {min: 1.2, max: 1.9}
+runs.*.P1.vs_exp.peak_box_ratio: {min: 1.2, max: 1.9}
+# raw peak over its 1 ms box mean: measured 1.003 -> max 1.3 (issue 12: a spike shows here)
+runs.*.P1.raw_over_box: {max: 1.3}
 # impact window [onset_exp - 0.02, + 0.1] s at 1 kHz, mean |p - p_exp| / 11 239:
-#   measured 0.596 -> max 0.85 (+43 %); (window RMS, spike-dominated: 0.929, not bounded)
-runs.*.P1.vs_exp.window_mae: {max: 0.85}
+#   measured 0.503 -> max 0.65 (+29 %); (window RMS 0.602, not bounded)
+runs.*.P1.vs_exp.window_mae: {max: 0.65}
 
 # --- H2 (x = 0.992) over 0-0.6 s at 1 kHz
-# NMAE vs experiment: measured 0.0764 -> max 0.11 (+44 %; an MPS H2 of 0 gives about 0.2)
-runs.*.H2.vs_exp.nmae: {max: 0.11}
-# arrival (+0.01 m): measured +0.0440 s (MPS 0.4024 s, exp 0.3584 s) -> [-0.02, +0.07]
-runs.*.H2.vs_exp.arrival_time_error: {min: -0.02, max: 0.07}
-# NMAE vs VOF: measured 0.1278 -> max 0.18 (+41 %)
-runs.*.H2.vs_vof.nmae: {max: 0.18}
+# NMAE vs experiment: measured 0.1279 -> max 0.16 (+25 %; an MPS H2 of 0 gives about 0.2;
+#   before issue 12's defaults 0.0764 and max 0.11, see the header)
+runs.*.H2.vs_exp.nmae: {max: 0.16}
+# arrival (+0.01 m): measured +0.0584 s (MPS 0.4168 s, exp 0.3584 s) -> [+0.02, +0.08]
+runs.*.H2.vs_exp.arrival_time_error: {min: 0.02, max: 0.08}
+# NMAE vs VOF: measured 0.1128 -> max 0.15 (+33 %)
+runs.*.H2.vs_vof.nmae: {max: 0.15}
 
-# --- free surface at 0.56 s against the VOF alpha = 0.5 isosurface (1369 MPS surface points)
-# mean distance: measured 0.0218 m -> max 0.032 m (+47 %, under one spacing 0.04 m)
-runs.*.surface.0.56.whole.mean: {max: 0.032}
-# 95th percentile: measured 0.0409 m -> max 0.06 m (+47 %)
-runs.*.surface.0.56.whole.p95: {max: 0.06}
-# depth maps (81 x 25 cells), mean |h_MPS - h_VOF|: measured 0.0189 m -> max 0.028 m (+48 %)
+# --- free surface at 0.56 s against the VOF alpha = 0.5 isosurface (1218 MPS surface points)
+# mean distance: measured 0.0118 m -> max 0.016 m (+36 %)
+runs.*.surface.0.56.whole.mean: {max: 0.016}
+# 95th percentile: measured 0.0302 m -> max 0.04 m (+32 %)
+runs.*.surface.0.56.whole.p95: {max: 0.04}
+# depth maps (81 x 25 cells), mean |h_MPS - h_VOF|: measured 0.0207 m -> max 0.028 m (+35 %)
 runs.*.surface.0.56.depth.mean_abs_diff: {max: 0.028}
 
 # --- the VOF reference itself (catches a broken foam case; interFoam at 0.04 m)
