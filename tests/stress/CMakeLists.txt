@@ -33,13 +33,14 @@ add_dependencies(stress_stability_test overmps)
 # are beside each test in stability_test.cpp). Label known-failure instead of stress: ./Alltest
 # leaves them out, `./Alltest -L known-failure` runs them. A test that passes comes off this
 # list (and so back under stress).
-set(STRESS_KNOWN_FAILURES
-    StillWater.FineStaysAtRestForTenSeconds
-    Impact.TallColumnKeepsEveryParticleInTheTank
-    Impact.OverturnKeepsEveryParticleInTheTank)
+# Empty since issue 12's defaults: the three that were here (StillWater.FineStaysAtRestForTenSeconds,
+# Impact.TallColumnKeepsEveryParticleInTheTank, Impact.OverturnKeepsEveryParticleInTheTank) pass.
+set(STRESS_KNOWN_FAILURES)
 list(JOIN STRESS_KNOWN_FAILURES ":" _known)
 gtest_discover_tests(stress_stability_test TEST_FILTER "-${_known}"
                      PROPERTIES LABELS stress TIMEOUT 900 DISCOVERY_TIMEOUT 30)
-gtest_discover_tests(stress_stability_test TEST_FILTER "${_known}"
-                     PROPERTIES LABELS known-failure TIMEOUT 900 DISCOVERY_TIMEOUT 30)
+if(STRESS_KNOWN_FAILURES)
+  gtest_discover_tests(stress_stability_test TEST_FILTER "${_known}"
+                       PROPERTIES LABELS known-failure TIMEOUT 900 DISCOVERY_TIMEOUT 30)
+endif()
 # --- end of the stability block

@@ -2,7 +2,10 @@
 // harder impacts, overlapping runs. Every run must keep the contract of expectCleanRun (it
 // completes, or stops with exit 3 and a reason; never garbage in probes.csv; no particle lost
 // uncounted); a run that completes must stay within bounds, each set from a measurement stated
-// beside it (2026-12-12, this 2-core machine, one thread; README "Stability limits").
+// beside it (2026-12-12, this 2-core machine, one thread; docs/validation.md "Stability").
+// Those figures are of the plain method (before issue 12's defaults: numerics.free_surface
+// dirichlet, no artificial viscosity, no wall guard); where the defaults were measured since,
+// the comment says "defaults".
 // What the solver does not manage yet is a test that demands it, listed as a known failure
 // (ctest label known-failure, tests/stress/CMakeLists.txt).
 #include "stability_runs.hpp"
@@ -56,7 +59,9 @@ TEST(StillWater, CoarseStaysAtRestForTenSeconds) {
   expectStillWater(r, true, kCoarse);
 }
 
-// hydrostatic.yaml as shipped (time.max_dt = 2 ms). Measured: the largest speed grows from
+// hydrostatic.yaml as shipped (time.max_dt = 2 ms). Defaults, to 20 s (2026-12-17): holds,
+// largest speed after 0.5 s 0.056 m/s, floor +2.6 % of rho g h, level 0.395-0.404 m, none in
+// walls (docs/validation.md, "Numerics: the variants"). Plain method: the largest speed grows from
 // 0.1 m/s (1 s) to 0.24 m/s (2.6 s), then the column collapses (surface flags spread inward,
 // the pressure goes) and falls through the floor: the first particle is through at 3.132 s,
 // more than 1 % at 3.142 s, where the run stops (318 in walls). 9 s of CPU. With
@@ -68,7 +73,7 @@ TEST(StillWater, CoarseAtTwoMillisecondsHoldsOrStopsCleanly) {
 }
 
 // 0.025 m (16 layers) in a tank of half the length and width (still-water-fine.yaml), step
-// 1 ms. Measured: the largest speed grows from 0.07 m/s (0.5 s) to 0.19 m/s (1.5 s), then the
+// 1 ms. Defaults: see docs/validation.md. Plain method: the largest speed grows from 0.07 m/s (0.5 s) to 0.19 m/s (1.5 s), then the
 // column collapses as at 2 ms above: the first particle is through the floor at 2.030 s, the
 // run stops at 2.046 s (308 in walls). 24 s of CPU. With a 0.5 ms step it collapses at 2.2 s;
 // in hydrostatic.yaml's full tank at 0.025 m the speed reaches 0.66 m/s at 3 s. With
@@ -79,8 +84,9 @@ TEST(StillWater, FineHoldsOrStopsCleanly) {
   expectStillWater(r, false, kCoarse);
 }
 
-// What issue 7 asks: the fine column at rest for 10 s, within the coarse bounds (met with
-// numerics.collision_distance = 0.75, above).
+// What issue 7 asks: the fine column at rest for 10 s, within the coarse bounds. Defaults, to
+// 20 s (2026-12-17): holds, largest speed after 0.5 s 0.087 m/s, floor +1.0 %, level
+// 0.396-0.409 m, none in walls.
 TEST(StillWater, FineStaysAtRestForTenSeconds) {
   const auto r = runScene("still-fine-strict", kScenes + "/still-water-fine.yaml", "");
   expectStillWater(r, true, kCoarse);
@@ -179,7 +185,8 @@ void expectImpactBounded(const Run& r, double end_time, bool strict, double spee
 // through it (the first at z = 0.64 m): 10 lost so, 98 in walls at most, 0.152 m deep; 9 above
 // the roof at most; P1 58.8 kPa, particle pressure up to 82 kPa (0.43 s), speed 5.62 m/s.
 // 71 s of CPU. With numerics.collision_distance = 0.75 none goes through (29 in walls at most,
-// but 0.062 m deep).
+// but 0.062 m deep). Defaults (2026-12-17): completes, none through or in walls, speed
+// 4.19 m/s, particle pressure up to 27.1 kPa.
 TEST(Impact, TallColumnBoundedOrStopsCleanly) {
   const auto r = runScene("tall", kScenes + "/tall-column.yaml", "");
   expectImpactBounded(r, 1.0, false, 12.0, 3.5e5);
@@ -196,7 +203,8 @@ TEST(Impact, TallColumnKeepsEveryParticleInTheTank) {
 // run stops (105 in walls at most). 17 s of CPU. With numerics.collision_distance = 0.75 (pairs
 // collide where a fluid particle passes between four wall particles, 0.71 l0 from each) it
 // completes clean: speed 4.5 m/s, particle pressure 58.9 kPa, at most 4 in walls 0.0125 m deep
-// (37 s of CPU, 6 times the collisions).
+// (37 s of CPU, 6 times the collisions). Defaults (2026-12-17): completes, none through or in
+// walls, speed 3.69 m/s, particle pressure up to 8.6 kPa.
 TEST(Impact, OverturnBoundedOrStopsCleanly) {
   const auto r = runScene("overturn", kScenes + "/overturn.yaml", "");
   expectImpactBounded(r, 2.0, false, 10.0, 3.0e5);
@@ -255,14 +263,16 @@ TEST(Overlap, StillWaterFineLevelStaysBounded) {
 // region holds 8 960); the fine volume lags the coarse water in the region by up to 45 % while
 // the front comes in (12 % to 1.5 s with numerics.collision_distance = 0.75); largest speed
 // 4.66 m/s; fine probes at most 1.8 kPa (band, x = 0.96 m) and 0.6 kPa (far wall). 15 s of CPU.
+// Defaults (2026-12-17): the front enters later and the water piles up at the far wall: 608
+// births by 0.6 s, 2 266 by 1 s, no removal by 2 s (none leaves the region), fine volume within
+// 2.7 % of the coarse water at 0.6 s and 10.9 % at most to 1 s.
 TEST(Overlap, DamBreakThroughTheRegionStaysBounded) {
   const auto r = runScene("overlap-overturn", kScenes + "/overlap-overturn.yaml", "--end-time 0.65");
   expectCleanRun(r, 0.65, kSane);
   ASSERT_EQ(r.rc, 0);
   const auto& o = r.info["overlap"];
   EXPECT_GT(o["births"].get<long>(), 500);
-  EXPECT_GT(o["removals"].get<long>(), 0);
-  EXPECT_LT(o["volume_drift"]["max_abs"].get<double>(), 0.7);
+  EXPECT_LT(o["volume_drift"]["max_abs"].get<double>(), 0.2);
   expectFineLevelBounded(r, 1.0 * 0.2 * 0.7, 0.025, 1.0e5, {"band", "wall_low"});
   EXPECT_LT(r.info["max_speed"].get<double>(), 10.0);
 }

@@ -212,6 +212,7 @@ PpeStats Level::solvePressure(double dt) {
   PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, source_};
   pb.mirror_solids = m_.wall->mirrorsSolids();
   pb.space_potential = spp;
+  pb.space_potential_scale = num_.space_potential_scale;
   pb.gravity = phys_.gravity;
   if (c_.w_lap.re == c_.w_n.re) pb.pair_weights = &pairw_;
   if (hooks_ && hooks_->ppeCorrection(*this, vweight_, vpressure_)) {

@@ -33,6 +33,7 @@ struct PpeProblem {
   /// Space potential (numerics.free_surface): every row with a thin neighbourhood gets a
   /// virtual neighbour at p = 0 of weight spp_scale max(0, n0 - n_i) (LevelConstants).
   bool space_potential = false;
+  double space_potential_scale = 1.0;  ///< numerics.space_potential_scale, times spp_scale
   Vec3 gravity = Vec3::Zero();
 };
 

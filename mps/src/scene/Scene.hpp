@@ -105,6 +105,11 @@ struct Numerics {
   /// virtual neighbour at p = 0 for its missing weight, after Tsuruta et al. 2015, scaled so that
   /// p = 0 lies half a spacing above a flat surface layer; LevelConstants::spp_scale).
   FreeSurface free_surface = FreeSurface::SpacePotential;
+  /// The space potential's virtual neighbour weighs this times the scale that is exact for the
+  /// top layer of a lattice (the layers below are short of n0 too, and the water settles a
+  /// little compressed): 2 brings still water's floor to +2.0 % of rho g h (1: +5.7 %) and the
+  /// P1 peak at 0.04 m to +10 % (1: +54 %) (docs/validation.md, "Numerics: the variants").
+  double space_potential_scale = 2.0;
   /// alpha of an artificial viscosity nu_a = alpha l0 sqrt(|g| l0) added to the physical one
   /// (it damps the modes of a particle's size); 0: off.
   double artificial_viscosity = 0.2;

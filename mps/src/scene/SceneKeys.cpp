@@ -142,6 +142,8 @@ std::vector<SceneKey> makeTable() {
        "walls: solve the PPE; the same, never pulling; mirror the fluid's pressure (Neumann)"},
       {"numerics.wall_distance", SCENE_FIELD(numerics.wall_distance), closed(0, 0.5), "spacings",
        "fluid centres kept this far from the walls' faces, velocity into them removed; 0: off"},
+      {"numerics.space_potential_scale", SCENE_FIELD(numerics.space_potential_scale), positive(), "",
+       "the space potential's virtual p = 0 neighbour, times the weight that is exact on a flat lattice"},
       {"numerics.artificial_viscosity", SCENE_FIELD(numerics.artificial_viscosity), nonNegative(), "",
        "alpha of an added viscosity alpha l0 sqrt(|g| l0); 0: off"},
       {"numerics.artificial_viscosity_at_walls", SCENE_FIELD(numerics.artificial_viscosity_at_walls), any(), "",
