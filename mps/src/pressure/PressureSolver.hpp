@@ -16,7 +16,7 @@ struct PpeProblem {
   double dt;
   double density;
   const std::vector<std::uint8_t>& unknown;  ///< 1: p_i is solved for (fluid or wall, inner)
-  const std::vector<double>& divergence;     ///< <div u*>_i by eq. (6)
+  const std::vector<double>& source;         ///< s_i of a SourceTerm (PPE right-hand side)
   /// Optional, eq. (16): weight c (n0 - n*_i) of a virtual neighbour at pressure p_cell,
   /// added to the diagonal, and the matching right-hand side c (n0 - n*_i) p_cell.
   const std::vector<double>* virtual_weight = nullptr;
@@ -27,6 +27,14 @@ struct PpeProblem {
   /// Optional: particles with a prescribed pressure parts.p[j] (not unknowns), which enter
   /// their neighbours' rows as Dirichlet values, as free-surface neighbours do with p = 0.
   const std::vector<std::uint8_t>* fixed = nullptr;
+  /// Neumann walls: wall and dummy neighbours (not unknowns) enter a row with the mirrored
+  /// p_j = p_i + rho g.(r_j - r_i), a known term (wall/NeumannWall.hpp).
+  bool mirror_solids = false;
+  /// Space potential (numerics.free_surface): every row with a thin neighbourhood gets a
+  /// virtual neighbour at p = 0 of weight spp_scale max(0, n0 - n_i) (LevelConstants).
+  bool space_potential = false;
+  double space_potential_scale = 1.0;  ///< numerics.space_potential_scale, times spp_scale
+  Vec3 gravity = Vec3::Zero();
 };
 
 struct PpeStats {

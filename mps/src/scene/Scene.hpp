@@ -20,6 +20,10 @@ struct HeightProbe {
 // The modes a scene names by a word. The words, in the order of the enumerators, are in the
 // key table (scene/SceneKeys.cpp), which reads and prints them.
 enum class Gradient { Minimum, Conservative, Difference };  ///< numerics.gradient
+enum class Source { Mixed, HighOrder, HighOrderEcs };       ///< numerics.source
+enum class Shifting { None, Fickian, Optimised };           ///< numerics.shifting
+enum class WallModel { Ppe, Pushing, Neumann };             ///< numerics.wall_pressure
+enum class FreeSurface { Dirichlet, SpacePotential };       ///< numerics.free_surface
 enum class BandGradient { Difference, Conservative };       ///< overlap.gradient
 enum class VirtualNeighbour { Cell, Centroid };             ///< overlap.virtual_neighbour
 enum class Band { Buffer, Paper };                           ///< overlap.band
@@ -70,6 +74,48 @@ struct Numerics {
   /// repulsion 2P W(r)/r under which the cubic lattice has growing shear modes that the PPE
   /// cannot see (mps/tools/lattice_stability.py): still water reached 2 m/s in 1 s.
   Gradient gradient = Gradient::Minimum;
+  /// Multiply the gradient by the corrective matrix of Khayyer & Gotoh (2011), which makes it
+  /// exact for a linear field on any neighbourhood (pressure/PressureGradient.hpp).
+  bool gradient_correction = false;
+  /// The corrective matrix is used where its inverse's smallest eigenvalue exceeds this times
+  /// the full lattice's (below it the neighbourhood is a sheet or a splash), in (0, 1).
+  double gradient_correction_threshold = 0.2;
+  /// PPE source: "mixed" (eq. (9)), "high_order" (Khayyer & Gotoh 2009) or "high_order_ecs"
+  /// (with the error-compensating terms, Khayyer & Gotoh 2011) (pressure/SourceTerm.hpp).
+  Source source = Source::Mixed;
+  /// m/s; > 0: the source acts over max(dt, l0 / c) instead of dt (time-scale correction),
+  /// so that the pressure does not scale with 1/dt once dt < l0/c; 0: off.
+  double pressure_wave_speed = 0.0;
+  /// In spacings; > 0: dynamic stabilisation of pairs closer than this (Tsuruta et al. 2013).
+  double ds_distance = 0.0;
+  /// Particle shifting: "none", "fickian" (Lind et al. 2012) or "optimised" (Khayyer, Gotoh &
+  /// Shimizu 2017) (regularisation/ParticleShifting.hpp).
+  Shifting shifting = Shifting::None;
+  /// A of the shifting's diffusion coefficient D = A l0 |u| dt (Skillen et al. 2013).
+  double shifting_coefficient = 2.0;
+  /// Wall and dummy pressures: "ppe" (wall particles solve the PPE, dummies extrapolate them),
+  /// "pushing" (the same, a wall never pulls) or "neumann" (solid neighbours mirror the fluid's
+  /// pressure hydrostatically) (wall/WallPressure.hpp).
+  WallModel wall_pressure = WallModel::Ppe;
+  /// In spacings; > 0: fluid particle centres are kept this far from the tank's and the
+  /// obstacles' faces, the velocity into a face removed (wall/WallGuard.hpp); 0: off.
+  double wall_distance = 0.25;
+  /// The free-surface condition: "dirichlet" (p = 0 on the particles the detector flags, eq.
+  /// (11)) or "space_potential" (every particle solves the PPE; a thin neighbourhood gets a
+  /// virtual neighbour at p = 0 for its missing weight, after Tsuruta et al. 2015, scaled so that
+  /// p = 0 lies half a spacing above a flat surface layer; LevelConstants::spp_scale).
+  FreeSurface free_surface = FreeSurface::SpacePotential;
+  /// The space potential's virtual neighbour weighs this times the scale that is exact for the
+  /// top layer of a lattice (the layers below are short of n0 too, and the water settles a
+  /// little compressed): 2 brings still water's floor to +2.0 % of rho g h (1: +5.7 %) and the
+  /// P1 peak at 0.04 m to +10 % (1: +54 %) (docs/validation.md, "Numerics: the variants").
+  double space_potential_scale = 2.0;
+  /// alpha of an artificial viscosity nu_a = alpha l0 sqrt(|g| l0) added to the physical one
+  /// (it damps the modes of a particle's size); 0: off.
+  double artificial_viscosity = 0.2;
+  /// The artificial viscosity also between fluid and wall particles (a wall friction). Measured
+  /// (docs/validation.md): with it the P1 peak and still water are closer, without it H4 is.
+  bool artificial_viscosity_at_walls = true;
 };
 
 /// A region of interest with finer particles (section 3 of the paper).
@@ -125,6 +171,8 @@ struct Scene {
   std::vector<PressureProbe> pressure_probes;
   std::vector<HeightProbe> height_probes;
   double vtk_interval = 0;  ///< 0: no VTK output
+  /// s of simulated time between rows of run.json "diagnostics" (energies, fluid extent); 0: none.
+  double diagnostics_interval = 0.01;
   unsigned vtk_fields = kVtkAllFields;
   unsigned vtk_types = vtkTypeBit(Kind::Fluid);  ///< walls and dummies are the tank's; fluid is what one looks at
   VtkPrecision vtk_precision = VtkPrecision::Float32;

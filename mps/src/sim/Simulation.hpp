@@ -37,6 +37,16 @@ struct Strays {
   Vec3 through_at = Vec3::Zero();  ///< where the first particle through a wall is
 };
 
+/// Columns of run.json "diagnostics": time; kinetic and potential energy of the coarse fluid
+/// (J, potential from z = 0); the energy the viscous term, the collisions, the pressure
+/// correction and the other regularisers changed it by so far (J); the fluid's extent in x
+/// (the 0.1 % and 99.9 % quantiles of the fluid particles' x, so a lone spray particle does
+/// not count: the leading edges of a dam break); the largest fluid speed (m/s).
+inline constexpr std::size_t kDiagnosticsColumns = 10;
+inline const char* const kDiagnosticsNames[kDiagnosticsColumns] = {
+    "time", "kinetic", "potential", "viscous", "collisions", "pressure", "regularisation", "x_min", "x_max",
+    "max_speed"};
+
 /// Figures of a run, summed over its steps; written into run.json.
 struct RunStats {
   long steps = 0;
@@ -63,6 +73,10 @@ struct RunStats {
   std::size_t fine_fluid_max = 0, fine_fluid_initial = 0;
   double volume_drift_max = 0;  // max |V_fine - V_coarse,region| / V_coarse,region
   std::vector<std::array<double, 5>> history;  // t, fine fluid, births, removals, drift
+  // Coarse level: what each phase did to the fluid's energy, summed (J); the diagnostics rows.
+  StepEnergy energy;
+  double next_diagnostics = 0;
+  std::vector<std::array<double, kDiagnosticsColumns>> diagnostics;
   void save(CheckpointWriter& w) const;
   void load(CheckpointReader& r);
 };
@@ -151,6 +165,7 @@ class Simulation {
   RunStats stats_;
   Failure failure_;
   void recordExtremes(double umax, const Strays& now);
+  void recordDiagnostics();
   void removeLeavers();
   /// What a step changes (the run's figures, the levels, the coupling), as a checkpoint holds
   /// it: step() keeps it in before_ and loads it back when the step fails.

@@ -1,4 +1,4 @@
-#include "pressure/MixedSourcePpe.hpp"
+#include "pressure/LaplacianPpe.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,7 +12,7 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-void MixedSourcePpe::numberRows(const PpeProblem& pb) {
+void LaplacianPpe::numberRows(const PpeProblem& pb) {
   const auto& pos = pb.parts.pos;
   const std::size_t n = pos.size();
   row_of_.assign(n, -1);
@@ -75,7 +75,7 @@ void MixedSourcePpe::numberRows(const PpeProblem& pb) {
   for (long r = 0; r < rows; ++r) row_of_[row_particle_[r]] = std::int32_t(r);
 }
 
-void MixedSourcePpe::assemble(const PpeProblem& pb) {
+void LaplacianPpe::assemble(const PpeProblem& pb) {
   const auto& parts = pb.parts;
   numberRows(pb);
   const int m = int(row_particle_.size());
@@ -115,6 +115,12 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
       const auto j = nbrs[k];
       const bool inSystem = row_of_[j] >= 0;
       const bool prescribed = !inSystem && pb.fixed && (*pb.fixed)[j];
+      if (pb.mirror_solids && !inSystem && !prescribed && parts.kind[j] != Kind::Fluid) {
+        // Neumann wall: the solid neighbour mirrors p_i hydrostatically, a known difference.
+        const double wij = lapCoef * (stored ? stored[k] : pb.c.w_lap((parts.pos[j] - xi).norm()));
+        rhsFixed += wij * rho * pb.gravity.dot(parts.pos[j] - xi);
+        continue;
+      }
       if (!inSystem && !prescribed && !parts.surface[j]) continue;  // dummy or dry wall
       const double wij = lapCoef * (stored ? stored[k] : pb.c.w_lap((parts.pos[j] - xi).norm()));
       diag += wij;
@@ -125,8 +131,11 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
         rhsFixed += wij * parts.p[j];
       }
     }
-    double rhs = rhsFixed - (1.0 - gamma_) * rho / dt * pb.divergence[i] +
-                 gamma_ * rho / (dt * dt) * (parts.n[i] - pb.c.n0) / pb.c.n0;
+    double rhs = rhsFixed - pb.source[i];
+    if (pb.space_potential) {
+      const double deficit = std::max(0.0, pb.c.n0 - parts.n[i]) * (pb.c.n0_lap / pb.c.n0);
+      diag += lapCoef * pb.space_potential_scale * pb.c.spp_scale * deficit;
+    }
     if (pb.virtual_weight) {
       const double vw = lapCoef * (*pb.virtual_weight)[i];
       diag += vw;
@@ -139,7 +148,7 @@ void MixedSourcePpe::assemble(const PpeProblem& pb) {
   }
 }
 
-Eigen::SparseMatrix<double, Eigen::RowMajor, int> MixedSourcePpe::matrix() const {
+Eigen::SparseMatrix<double, Eigen::RowMajor, int> LaplacianPpe::matrix() const {
   const int m = int(row_particle_.size());
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(2 * value_.size());
@@ -153,7 +162,7 @@ Eigen::SparseMatrix<double, Eigen::RowMajor, int> MixedSourcePpe::matrix() const
   return a;
 }
 
-PpeStats MixedSourcePpe::solve(const PpeProblem& pb, std::vector<double>& p) {
+PpeStats LaplacianPpe::solve(const PpeProblem& pb, std::vector<double>& p) {
   PpeStats st;
   auto t0 = std::chrono::steady_clock::now();
   assemble(pb);
