@@ -30,12 +30,17 @@ std::vector<double> running_integral(const TimeSeries& s) {
     I[k] = I[k - 1] + 0.5 * (s.v[k] + s.v[k - 1]) * (s.t[k] - s.t[k - 1]);
   return I;
 }
+
+/// The box mean over [t - w/2, t + w/2] from the running integral I; NaN where the box
+/// leaves the series.
+double box_mean_of(const TimeSeries& s, const std::vector<double>& I, double t, double w) {
+  if (s.size() < 2 || t - w / 2 < s.t_begin() - 1e-12 || t + w / 2 > s.t_end() + 1e-12) return NAN;
+  return (integral_to(s, I, t + w / 2) - integral_to(s, I, t - w / 2)) / w;
+}
 }  // namespace
 
 double box_mean(const TimeSeries& s, double t, double w) {
-  if (s.size() < 2 || t - w / 2 < s.t_begin() - 1e-12 || t + w / 2 > s.t_end() + 1e-12) return NAN;
-  const auto I = running_integral(s);
-  return (integral_to(s, I, t + w / 2) - integral_to(s, I, t - w / 2)) / w;
+  return s.size() < 2 ? NAN : box_mean_of(s, running_integral(s), t, w);
 }
 
 PressureStats pressure_stats(const TimeSeries& p, const MetricParams& mp) {
@@ -47,11 +52,10 @@ PressureStats pressure_stats(const TimeSeries& p, const MetricParams& mp) {
   st.onset_time = first_crossing(p, mp.onset_level);
   if (p.size() >= 2 && mp.box_width > 0) {
     const auto I = running_integral(p);
-    const double h = mp.box_width / 2;
     bool any = false;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.t[i] - h < p.t_begin() - 1e-12 || p.t[i] + h > p.t_end() + 1e-12) continue;
-      const double b = (integral_to(p, I, p.t[i] + h) - integral_to(p, I, p.t[i] - h)) / mp.box_width;
+      const double b = box_mean_of(p, I, p.t[i], mp.box_width);
+      if (std::isnan(b)) continue;
       if (!any || b > st.peak_box) st.peak_box = b, st.peak_box_time = p.t[i], any = true;
     }
     if (any && st.peak_box > 0) st.raw_over_box = st.peak / st.peak_box;

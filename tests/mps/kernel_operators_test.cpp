@@ -1,32 +1,26 @@
 // Kernel (3) and the operators (5)-(8) on analytic fields, in the interior of a cubic lattice.
 #include <gtest/gtest.h>
 
-#include "neighbors/CellList.hpp"
 #include "operators/Operators.hpp"
+#include "pressure/PressureGradient.hpp"
+#include "support/lattice.hpp"
 
 using namespace overmps;
 
 namespace {
-struct Lattice {
-  Particles parts;
-  NeighborList nl;
-  LevelConstants c;
-  std::size_t centre = 0;
-  Lattice(double l0, int half, double re) : c(LevelConstants::make(l0, re, re)) {
-    for (int i = -half; i <= half; ++i)
-      for (int j = -half; j <= half; ++j)
-        for (int k = -half; k <= half; ++k) {
-          if (i == 0 && j == 0 && k == 0) centre = parts.size();
-          // A slight offset from the origin makes the fields' values non-trivial.
-          parts.add(Vec3(0.3 + i * l0, -0.2 + j * l0, 0.1 + k * l0), Kind::Fluid);
-        }
-    Box b{Vec3::Constant(-1.0), Vec3::Constant(1.0)};
-    CellList cl(b, re * l0);
-    cl.bin(parts.pos);
-    std::vector<std::uint8_t> need(parts.size(), 1);
-    cl.build(parts.pos, need, nl);
-  }
+/// The lattice of every test here: 0.02 m, 9 x 9 x 9, re = 2.1 l0, off the origin so that the
+/// fields' values are not trivial.
+struct Lattice : support::Lattice {
+  Lattice() : support::Lattice(0.02, 4, 2.1, 100, Vec3(0.3, -0.2, 0.1)) {}
 };
+
+/// The conservative gradient (5) of the correction step, as the solver computes it.
+Vec3 conservativeGradient(const Lattice& lat, const std::vector<double>& p, std::size_t i) {
+  Particles parts = lat.parts;
+  parts.p = p;
+  PressureGradient g(Gradient::Conservative, false, 0.2);
+  return g.at(parts, lat.nl, lat.c, lat.w.data() + lat.nl.start[i], i);
+}
 }  // namespace
 
 TEST(Kernel, MatchesEquation3) {
@@ -40,7 +34,7 @@ TEST(Kernel, MatchesEquation3) {
 }
 
 TEST(LevelConstants, NumberDensityOfTheLatticeCentreIsN0) {
-  Lattice lat(0.02, 4, 2.1);
+  Lattice lat;
   EXPECT_NEAR(ops::numberDensity(lat.parts.pos, lat.nl, lat.c.w_n, lat.centre), lat.c.n0, 1e-12);
   // lambda lies between the nearest (l0^2) and the farthest (re^2) squared distances.
   EXPECT_GT(lat.c.lambda, 0.02 * 0.02);
@@ -49,28 +43,28 @@ TEST(LevelConstants, NumberDensityOfTheLatticeCentreIsN0) {
 }
 
 TEST(Operators, GradientOfALinearFieldIsExact) {
-  Lattice lat(0.02, 4, 2.1);
+  Lattice lat;
   const Vec3 a(3.0, -1.5, 0.25);
   std::vector<double> p;
   for (const auto& x : lat.parts.pos) p.push_back(10.0 + a.dot(x));
   const auto i = lat.centre;
-  const Vec3 g = ops::gradient(lat.parts.pos, p, p[i], lat.nl, lat.c, i);
+  const Vec3 g = conservativeGradient(lat, p, i);
   EXPECT_LT((g - a).norm(), 1e-9 * a.norm());
 }
 
 TEST(Operators, ConservativeGradientSeesTheOwnPressureWhereTheNeighbourhoodIsCut) {
   // (5) at the centre of a full lattice does not depend on p_i; on a cut lattice it does.
-  Lattice lat(0.02, 4, 2.1);
+  Lattice lat;
   std::vector<double> p(lat.parts.size(), 1.0);
-  const Vec3 g = ops::gradient(lat.parts.pos, p, 1.0, lat.nl, lat.c, lat.centre);
+  const Vec3 g = conservativeGradient(lat, p, lat.centre);
   EXPECT_LT(g.norm(), 1e-9);
   const std::size_t corner = 0;  // a lattice corner: neighbours on one side only
-  const Vec3 gc = ops::gradient(lat.parts.pos, p, 1.0, lat.nl, lat.c, corner);
+  const Vec3 gc = conservativeGradient(lat, p, corner);
   EXPECT_GT(gc.norm(), 1.0);
 }
 
 TEST(Operators, LaplacianOfAQuadraticIsExact) {
-  Lattice lat(0.02, 4, 2.1);
+  Lattice lat;
   // phi = x^2 + 2 y^2 - z^2 + x y: Laplacian 2 + 4 - 2 = 4.
   std::vector<double> phi;
   for (const auto& x : lat.parts.pos)
@@ -84,7 +78,7 @@ TEST(Operators, LaplacianOfAQuadraticIsExact) {
 }
 
 TEST(Operators, DivergenceOfALinearVelocityIsExact) {
-  Lattice lat(0.02, 4, 2.1);
+  Lattice lat;
   Eigen::Matrix3d A;
   A << 1.0, 0.5, -0.2, 0.3, 2.0, 0.1, 0.0, -0.4, -1.0;  // trace 2
   std::vector<Vec3> v;
@@ -93,7 +87,7 @@ TEST(Operators, DivergenceOfALinearVelocityIsExact) {
 }
 
 TEST(Operators, LaplacianOfAVectorFieldActsPerComponent) {
-  Lattice lat(0.02, 4, 2.1);
+  Lattice lat;
   std::vector<Vec3> v;
   for (const auto& x : lat.parts.pos) {
     const Vec3 d = x - lat.parts.pos[lat.centre];

@@ -4,63 +4,27 @@
 
 #include <cmath>
 
-#include "neighbors/CellList.hpp"
 #include "operators/Operators.hpp"
 #include "pressure/PressureGradient.hpp"
 #include "pressure/SourceTerm.hpp"
 #include "regularisation/Collisions.hpp"
 #include "regularisation/DynamicStabilisation.hpp"
 #include "regularisation/ParticleShifting.hpp"
+#include "wall/WallGuard.hpp"
+#include "support/lattice.hpp"
 
 using namespace overmps;
 
 namespace {
 constexpr double kL0 = 0.02;
 
-/// A cubic lattice of (2 half + 1)^3 fluid particles around the origin (z <= zmax * l0 kept:
-/// a flat free surface when zmax < half), with neighbour rows, stored kernel values and n.
-struct Lattice {
-  Particles parts;
-  NeighborList nl;
-  LevelConstants c = LevelConstants::make(kL0, 2.5, 2.5);
-  std::vector<double> w;
-  std::vector<std::int32_t> all;
-  std::size_t centre = 0;
-  explicit Lattice(int half = 4, int zmax = 100) {
-    for (int i = -half; i <= half; ++i)
-      for (int j = -half; j <= half; ++j)
-        for (int k = -half; k <= std::min(half, zmax); ++k) {
-          if (i == 0 && j == 0 && k == 0) centre = parts.size();
-          parts.add(Vec3(i, j, k) * kL0, Kind::Fluid);
-        }
-    index();
-  }
-  void index() {
-    CellList cl(Box{Vec3::Constant(-1.0), Vec3::Constant(1.0)}, c.w_n.re * 1.05);
-    cl.bin(parts.pos);
-    std::vector<std::uint8_t> need(parts.size(), 1);
-    cl.build(parts.pos, need, nl);
-    w.assign(nl.index.size(), 0.0);
-    all.clear();
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      all.push_back(std::int32_t(i));
-      double n = 0;
-      for (auto k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-        w[std::size_t(k)] = c.w_n((parts.pos[nl.index[std::size_t(k)]] - parts.pos[i]).norm());
-        n += w[std::size_t(k)];
-      }
-      parts.n[i] = n;
-    }
-  }
-  bool interior(std::size_t i, int half) const {
-    return (parts.pos[i].array().abs() < (half - 2.6) * kL0).all();
-  }
-};
+using Lattice = support::Lattice;
+constexpr double kRe = 2.5;
 
 std::vector<double> source(const SourceTerm& s, const Lattice& l, double dt) {
   std::vector<std::uint8_t> unknown(l.parts.size(), 1);
   std::vector<double> out(l.parts.size(), 0.0);
-  s.compute(SourceInput{l.parts, l.nl, l.c, l.w, l.all, unknown, dt, dt, 1000.0}, out);
+  s.compute(SourceInput{l.parts, l.nl, l.c, l.w, l.all, unknown, dt, 1000.0}, out);
   return out;
 }
 }  // namespace
@@ -78,7 +42,7 @@ TEST(Kernel, DerivativeMatchesFiniteDifferences) {
 // a sum r W'(r), which n_rate makes exactly rho/dt 3a on the lattice; the mixed source with
 // gamma = 0 is rho/dt times the divergence (6), which the lattice sum gets within 2 %.
 TEST(SourceTerm, UniformExpansionGivesRhoOverDtTimesDivergence) {
-  Lattice l;
+  Lattice l(kL0, 4, kRe);
   const double a = 0.5, dt = 1e-3;
   for (std::size_t i = 0; i < l.parts.size(); ++i) l.parts.vel[i] = a * l.parts.pos[i];
   const auto hs = source(HighOrderSource(false), l, dt);
@@ -95,7 +59,7 @@ TEST(SourceTerm, UniformExpansionGivesRhoOverDtTimesDivergence) {
 // At rest the higher-order source sees no motion, whatever the density error; the mixed one
 // answers a compressed neighbourhood with a positive pressure (negative source).
 TEST(SourceTerm, AtRestOnlyTheMixedSourceSeesADensityError) {
-  Lattice l;
+  Lattice l(kL0, 4, kRe);
   for (std::size_t i = 0; i < l.parts.size(); ++i) l.parts.pos[i] *= 0.97;  // 9 % denser
   l.index();
   ASSERT_GT(l.parts.n[l.centre], l.c.n0);
@@ -107,7 +71,7 @@ TEST(SourceTerm, AtRestOnlyTheMixedSourceSeesADensityError) {
 // The error-compensating terms push harder where a compressed neighbourhood is being
 // compressed further, and ease off where the flow is already undoing the error.
 TEST(SourceTerm, ErrorCompensationActsWithTheDensityError) {
-  Lattice l;
+  Lattice l(kL0, 4, kRe);
   for (std::size_t i = 0; i < l.parts.size(); ++i) l.parts.pos[i] *= 0.97;
   l.index();
   const double dt = 1e-3;
@@ -129,7 +93,7 @@ TEST(SourceTerm, ErrorCompensationActsWithTheDensityError) {
 // neighbourhood (the free-surface layer), where the plain form is off by the missing half.
 TEST(PressureGradient, CorrectionIsExactForALinearFieldAtASurface) {
   const int half = 4;
-  Lattice l(half, 0);  // z <= 0: the layer z = 0 is the free surface
+  Lattice l(kL0, half, kRe, 0);  // z <= 0: the layer z = 0 is the free surface
   const Vec3 a(300.0, -150.0, 9800.0);
   for (std::size_t i = 0; i < l.parts.size(); ++i) l.parts.p[i] = 5000.0 + a.dot(l.parts.pos[i]);
   PressureGradient plain(Gradient::Difference, false, 0.2), corrected(Gradient::Difference, true, 0.2);
@@ -146,7 +110,7 @@ TEST(PressureGradient, CorrectionIsExactForALinearFieldAtASurface) {
 
 // A lone pair has no usable corrective matrix: the gradient falls back to the plain form.
 TEST(PressureGradient, ThinNeighbourhoodFallsBackToThePlainForm) {
-  Lattice l(1, 100);
+  Lattice l(kL0, 1, kRe);
   Particles pair;
   pair.add(Vec3::Zero(), Kind::Fluid);
   pair.add(Vec3(kL0, 0, 0), Kind::Fluid);
@@ -186,14 +150,14 @@ Vec3 momentum(const Particles& p) {
 // Dynamic stabilisation restores a pair pushed to 0.6 l0 to the set distance in one step,
 // moving both alike (momentum conserved), and leaves the lattice spacing alone.
 TEST(Regularisers, DynamicStabilisationRestoresACloseFluidPairAndConservesMomentum) {
-  Lattice l(3);
+  Lattice l(kL0, 3, kRe);
   const std::size_t i = l.centre;
   std::size_t j = 0;
   for (std::size_t k = 0; k < l.parts.size(); ++k)
     if ((l.parts.pos[k] - Vec3(kL0, 0, 0)).norm() < 1e-12) j = k;
   l.parts.pos[j] = l.parts.pos[i] + Vec3(0.6 * kL0, 0, 0);
   l.index();
-  Regularise r{l};
+  Regularise r{l, {}, {}};
   const auto st = r.run(DynamicStabilisation(0.8), 1e-3);
   EXPECT_EQ(st.events, 2);  // the pair, seen from both sides
   EXPECT_NEAR((l.parts.pos[j] - l.parts.pos[i]).norm(), 0.8 * kL0, 1e-12);
@@ -204,13 +168,13 @@ TEST(Regularisers, DynamicStabilisationRestoresACloseFluidPairAndConservesMoment
 // Collisions remove the approaching normal velocity of a close pair (restitution e) and leave
 // a receding pair alone.
 TEST(Regularisers, CollisionsStopAnApproachingPairOnly) {
-  Lattice l(1);
+  Lattice l(kL0, 1, kRe);
   Particles pair;
   pair.add(Vec3::Zero(), Kind::Fluid, Vec3(1.0, 0, 0));
   pair.add(Vec3(0.4 * kL0, 0, 0), Kind::Fluid, Vec3(-1.0, 0, 0));
   l.parts = pair;
   l.index();
-  Regularise r{l};
+  Regularise r{l, {}, {}};
   const auto st = r.run(Collisions(0.5, 0.2), 1e-4);
   EXPECT_EQ(st.events, 2);
   EXPECT_NEAR(l.parts.vel[0].x(), -0.2, 1e-12);
@@ -222,9 +186,9 @@ TEST(Regularisers, CollisionsStopAnApproachingPairOnly) {
 // Shifting: nothing moves on a perfect lattice; a particle displaced towards a neighbour moves
 // back away from it; at a free surface the optimised form keeps the normal position.
 TEST(Regularisers, ShiftingEvensOutAndKeepsTheSurface) {
-  Lattice l(4);
+  Lattice l(kL0, 4, kRe);
   for (auto& v : l.parts.vel) v = Vec3(1.0, 0, 0);
-  Regularise r{l};
+  Regularise r{l, {}, {}};
   const auto before = l.parts.pos;
   r.run(ParticleShifting(false, 2.0), 1e-3);
   EXPECT_LT((l.parts.pos[l.centre] - before[l.centre]).norm(), 1e-12);
@@ -234,29 +198,73 @@ TEST(Regularisers, ShiftingEvensOutAndKeepsTheSurface) {
   r.run(ParticleShifting(false, 2.0), 1e-3);
   EXPECT_LT(l.parts.pos[l.centre].x(), x0.x());
 
-  Lattice s(4, 0);  // surface layer z = 0, a particle raised above its neighbours' plane
-  for (std::size_t i = 0; i < s.parts.size(); ++i) {
-    s.parts.vel[i] = Vec3(1.0, 0, 0);
-    s.parts.surface[i] = s.parts.pos[i].z() > -0.5 * kL0;
-  }
-  s.parts.pos[s.centre] += Vec3(0.1 * kL0, 0, 0);
-  s.index();
-  Regularise rs{s};
+  // The surface layer z = 0 flagged, its centre particle displaced along it.
+  const auto displacedAtTheSurface = [] {
+    Lattice m(kL0, 4, kRe, 0);
+    for (std::size_t i = 0; i < m.parts.size(); ++i) {
+      m.parts.vel[i] = Vec3(1.0, 0, 0);
+      m.parts.surface[i] = m.parts.pos[i].z() > -0.5 * kL0;
+    }
+    m.parts.pos[m.centre] += Vec3(0.1 * kL0, 0, 0);
+    m.index();
+    return m;
+  };
+  Lattice s = displacedAtTheSurface();
+  Regularise rs{s, {}, {}};
   const Vec3 y0 = s.parts.pos[s.centre];
   rs.run(ParticleShifting(true, 2.0), 1e-3);
   const Vec3 d = s.parts.pos[s.centre] - y0;
   EXPECT_LT(d.x(), 0.0);                      // tangentially back towards its place
   EXPECT_LT(std::abs(d.z()), 0.1 * std::abs(d.x()));  // hardly off the surface (measured 4 %)
   // plain Fickian shifting leaves free-surface particles where they are
-  Lattice f(4, 0);
-  for (std::size_t i = 0; i < f.parts.size(); ++i) {
-    f.parts.vel[i] = Vec3(1.0, 0, 0);
-    f.parts.surface[i] = f.parts.pos[i].z() > -0.5 * kL0;
-  }
-  f.parts.pos[f.centre] += Vec3(0.1 * kL0, 0, 0);
-  f.index();
-  Regularise rf{f};
+  Lattice f = displacedAtTheSurface();
+  Regularise rf{f, {}, {}};
   const Vec3 z0 = f.parts.pos[f.centre];
   rf.run(ParticleShifting(false, 2.0), 1e-3);
   EXPECT_EQ(f.parts.pos[f.centre], z0);
+}
+
+// The wall guard (the default's numerics.wall_distance) puts a centre that crossed the floor
+// back at the set distance and removes only the velocity into the face; a centre inside an
+// obstacle leaves through its nearest face that is not on the tank's floor; the energy it
+// takes is counted.
+TEST(WallGuard, PutsCentresBackAndRemovesOnlyTheMotionIntoTheFace) {
+  Lattice l(kL0, 1, kRe);
+  Particles p;
+  p.add(Vec3(0.2, 0.5, -0.1 * kL0), Kind::Fluid, Vec3(1.0, 0, -2.0));        // through the floor
+  p.add(Vec3(0.5, 0.5, 0.5), Kind::Fluid, Vec3(0, 0, -2.0));                 // free
+  p.add(Vec3(0.41, 0.5, 0.1), Kind::Fluid, Vec3(1.0, 0, -1.0));              // in the box, by x-min
+  l.parts = p;
+  l.index();
+  const Box tank{Vec3::Zero(), Vec3::Ones()};
+  const Box obstacle{Vec3(0.4, 0, 0), Vec3(0.6, 1, 0.3)};
+  Regularise r{l, {}, {}};
+  const auto st = r.run(WallGuard(tank, true, {obstacle}, 0.25), 1e-3);
+  EXPECT_EQ(st.events, 2);
+  EXPECT_DOUBLE_EQ(l.parts.pos[0].z(), 0.25 * kL0);
+  EXPECT_EQ(l.parts.vel[0], Vec3(1.0, 0, 0));
+  EXPECT_EQ(l.parts.pos[1], Vec3(0.5, 0.5, 0.5));
+  EXPECT_EQ(l.parts.vel[1], Vec3(0, 0, -2.0));
+  EXPECT_DOUBLE_EQ(l.parts.pos[2].x(), 0.4 - 0.25 * kL0);
+  EXPECT_EQ(l.parts.vel[2], Vec3(0, 0, -1.0));
+  // kinetic energy taken (2 + 0.5 per unit mass) against the potential given back by lifting
+  EXPECT_NEAR(st.energy, -(0.5 * 4.0 + 0.5 * 1.0) + 9.8 * 0.35 * kL0, 1e-12);
+}
+
+// The space potential's virtual neighbour: at the scale LevelConstants computes (scale 1), a
+// particle of a flat top layer under a hydrostatic pressure with p = 0 half a spacing above the
+// layer satisfies its PPE row exactly, sum_j W (p_j - p_i) = spp_scale (n0 - n_i) p_i.
+TEST(SpacePotential, LatticeScalePutsTheSurfaceHalfASpacingAboveTheTopLayer) {
+  Lattice l(kL0, 4, kRe, 0);  // the layer z = 0 is the top
+  const double rhoG = 1000.0 * 9.8;
+  for (std::size_t i = 0; i < l.parts.size(); ++i) l.parts.p[i] = rhoG * (0.5 * kL0 - l.parts.pos[i].z());
+  const std::size_t i = l.centre;
+  double lhs = 0;
+  for (auto k = l.nl.start[i]; k < l.nl.start[i + 1]; ++k)
+    lhs += l.w[std::size_t(k)] * (l.parts.p[l.nl.index[std::size_t(k)]] - l.parts.p[i]);
+  const double rhs = l.c.spp_scale * (l.c.n0 - l.parts.n[i]) * l.parts.p[i];
+  EXPECT_GT(lhs, 0.0);
+  EXPECT_NEAR(lhs, rhs, 1e-9 * lhs);
+  // a surface placed a quarter spacing higher does not satisfy it
+  EXPECT_GT(std::abs(lhs - l.c.spp_scale * (l.c.n0 - l.parts.n[i]) * rhoG * 0.75 * kL0), 0.3 * lhs);
 }

@@ -125,7 +125,6 @@ std::pair<double, double> Level::explicitStep(double dt) {
   const std::size_t n = parts_.size();
   listParticles(false);  // births and removals since the last build change the indices
   dv_.resize(n);
-  dx_.resize(n);
   // Artificial viscosity on the scale of the particles, nu_a = alpha l0 sqrt(|g| l0), with the
   // walls or among fluid particles only.
   const double nuA = num_.artificial_viscosity * c_.l0 * std::sqrt(phys_.gravity.norm() * c_.l0);
@@ -207,12 +206,11 @@ PpeStats Level::solvePressure(double dt) {
   // so that the pressure answering a velocity jump does not grow as 1/dt.
   double dtSource = dt;
   if (num_.pressure_wave_speed > 0) dtSource = std::max(dt, c_.l0 / num_.pressure_wave_speed);
-  m_.source->compute(SourceInput{parts_, nl_, c_, pairw_, rowIdx_, unknown_, dt, dtSource, phys_.density, spp},
+  m_.source->compute(SourceInput{parts_, nl_, c_, pairw_, rowIdx_, unknown_, dtSource, phys_.density, spp},
                      source_);
   PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, source_};
   pb.mirror_solids = m_.wall->mirrorsSolids();
-  pb.space_potential = spp;
-  pb.space_potential_scale = num_.space_potential_scale;
+  pb.space_potential = spp ? num_.space_potential_scale : 0.0;
   pb.gravity = phys_.gravity;
   if (c_.w_lap.re == c_.w_n.re) pb.pair_weights = &pairw_;
   if (hooks_ && hooks_->ppeCorrection(*this, vweight_, vpressure_)) {

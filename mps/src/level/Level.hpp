@@ -27,7 +27,7 @@ struct PhaseTimes {
 
 /// J: what each phase of a step changed in the fluid's kinetic plus potential energy
 /// (negative: energy taken). Gravity alone changes neither sum; the explicit phase's share
-/// is the viscous work (and the time integration's error, in `other` of run.json).
+/// is the viscous work, its O(dt^2) change under gravity is counted with the pressure's.
 struct StepEnergy {
   double viscous = 0, collisions = 0, pressure = 0, regularisation = 0;
   StepEnergy& operator+=(const StepEnergy& o) {

@@ -80,54 +80,6 @@ inline double laplacian(const std::vector<Vec3>& x, const std::vector<double>& p
   return 2.0 * LevelConstants::d / (c.n0_lap * c.lambda) * s;
 }
 
-/// Conservative pressure gradient, eq. (5), with p_i replaced by p_self (= p_i normally,
-/// = p_cell in an imaginary cell, eq. (18)):
-///   <grad p>_i = d/n0 sum_j (p_j + p_self) / |r_j - r_i|^2 (r_j - r_i) W(|r_j - r_i|).
-template <class Weight>
-Vec3 gradient(const std::vector<Vec3>& x, const std::vector<double>& p, double p_self,
-              const NeighborList& nl, const LevelConstants& c, std::size_t i, const Weight& w) {
-  Vec3 s = Vec3::Zero();
-  const auto row = nl.of(i);
-  for (std::size_t k = 0; k < row.size(); ++k) {
-    const auto j = row[k];
-    const Vec3 r = x[j] - x[i];
-    const double r2 = r.squaredNorm();
-    if (r2 <= 0) continue;
-    s += (p[j] + p_self) / r2 * w(k, r2) * r;
-  }
-  return LevelConstants::d / c.n0 * s;
-}
-inline Vec3 gradient(const std::vector<Vec3>& x, const std::vector<double>& p, double p_self,
-                     const NeighborList& nl, const LevelConstants& c, std::size_t i) {
-  return gradient(x, p, p_self, nl, c, i, FromKernel{c.w_n});
-}
-
-/// Gradient of Koshizuka & Oka (1996):
-///   <grad p>_i = d/n0 sum_j (p_j - p_min,i) / |r_j - r_i|^2 (r_j - r_i) W(|r_j - r_i|),
-/// p_min,i the smallest pressure among i and its neighbours: every pair term is repulsive.
-template <class Weight>
-Vec3 gradientMinimum(const std::vector<Vec3>& x, const std::vector<double>& p, double p_self,
-                     const NeighborList& nl, const LevelConstants& c, std::size_t i, const Weight& w) {
-  double pmin = p_self;
-  for (auto j : nl.of(i))
-    if ((x[j] - x[i]).squaredNorm() < c.w_n.re * c.w_n.re) pmin = std::min(pmin, p[j]);
-  Vec3 s = Vec3::Zero();
-  const auto row = nl.of(i);
-  for (std::size_t k = 0; k < row.size(); ++k) {
-    const auto j = row[k];
-    const Vec3 r = x[j] - x[i];
-    const double r2 = r.squaredNorm();
-    if (r2 <= 0) continue;
-    s += (p[j] - pmin) / r2 * w(k, r2) * r;
-  }
-  return LevelConstants::d / c.n0 * s;
-}
-inline Vec3 gradientMinimum(const std::vector<Vec3>& x, const std::vector<double>& p,
-                            double p_self, const NeighborList& nl, const LevelConstants& c,
-                            std::size_t i) {
-  return gradientMinimum(x, p, p_self, nl, c, i, FromKernel{c.w_n});
-}
-
 /// Asymmetry vector of the neighbourhood, eq. (10):
 ///   F_i = d/n0 sum_j (r_j - r_i) / |r_j - r_i| W(|r_j - r_i|).
 inline Vec3 asymmetry(const std::vector<Vec3>& x, const NeighborList& nl, const LevelConstants& c,

@@ -132,9 +132,9 @@ void LaplacianPpe::assemble(const PpeProblem& pb) {
       }
     }
     double rhs = rhsFixed - pb.source[i];
-    if (pb.space_potential) {
+    if (pb.space_potential > 0) {
       const double deficit = std::max(0.0, pb.c.n0 - parts.n[i]) * (pb.c.n0_lap / pb.c.n0);
-      diag += lapCoef * pb.space_potential_scale * pb.c.spp_scale * deficit;
+      diag += lapCoef * pb.space_potential * pb.c.spp_scale * deficit;
     }
     if (pb.virtual_weight) {
       const double vw = lapCoef * (*pb.virtual_weight)[i];

@@ -7,7 +7,7 @@
 namespace overmps {
 
 PressureGradient::PressureGradient(Gradient form, bool correction, double threshold,
-                                   int solids, const Vec3& rho_g, bool space_potential)
+                                   SolidNeighbours solids, const Vec3& rho_g, bool space_potential)
     : correction_(correction), solids_(solids), spp_(space_potential), rho_g_(rho_g), threshold_(threshold) {
   ref_ = form == Gradient::Minimum ? Reference::Minimum
          : form == Gradient::Difference ? Reference::Self

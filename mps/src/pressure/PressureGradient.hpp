@@ -13,6 +13,11 @@ namespace overmps {
 
 using Mat3 = Eigen::Matrix3d;
 
+/// How the pressure gradient of a fluid particle i sees a wall or dummy neighbour j: its
+/// pressure as it is, its hydrostatic mirror p_i + rho g.(r_j - r_i), or the larger of the two
+/// (the wall models, wall/WallPressure.hpp).
+enum class SolidNeighbours { Value, Mirror, AtLeastMirror };
+
 /// The pressure gradient of the correction step (numerics.gradient), optionally with the
 /// corrective matrix of Khayyer & Gotoh (2011) (numerics.gradient_correction):
 ///   <grad p>_i = M_i sum_j (p_j - p_ref,i) (r_j - r_i) / |r_j - r_i|^2 W(|r_j - r_i|),
@@ -27,12 +32,10 @@ using Mat3 = Eigen::Matrix3d;
 class PressureGradient {
  public:
   enum class Reference { Minimum, Self, Negative };
-  /// solids: how a wall or dummy neighbour's pressure enters (0: as it is, 1: the hydrostatic
-  /// mirror p_i + rho g.(r_j - r_i), 2: the larger of the two).
   /// space_potential: a particle short of n0 sees the atmosphere as a neighbour at p = 0, half
   /// a spacing out along the normal -sum_j W_ij r_ij / |.|, weighted W(l0/2) min(1, 2 (n0 - n_i)
   /// / n0): it completes the corrective matrix at a free surface and counts for the minimum.
-  PressureGradient(Gradient form, bool correction, double threshold, int solids = 0,
+  PressureGradient(Gradient form, bool correction, double threshold, SolidNeighbours solids = SolidNeighbours::Value,
                    const Vec3& rho_g = Vec3::Zero(), bool space_potential = false);
 
   /// C_i (or the uncorrected d/n0 I) of every particle listed, from the stored pair weights.
@@ -51,9 +54,9 @@ class PressureGradient {
  private:
   /// p_j as the gradient at i sees it.
   double value(const Particles& parts, std::size_t i, std::size_t j) const {
-    if (solids_ == 0 || parts.kind[j] == Kind::Fluid) return parts.p[j];
+    if (solids_ == SolidNeighbours::Value || parts.kind[j] == Kind::Fluid) return parts.p[j];
     const double mirror = parts.p[i] + rho_g_.dot(parts.pos[j] - parts.pos[i]);
-    return solids_ == 1 ? mirror : std::max(mirror, parts.p[j]);
+    return solids_ == SolidNeighbours::Mirror ? mirror : std::max(mirror, parts.p[j]);
   }
   /// The virtual atmosphere neighbour of i (offset, weight); weight 0 when i's neighbourhood is
   /// full or space potential is off.
@@ -61,7 +64,7 @@ class PressureGradient {
                                      const double* w, std::size_t i) const;
   Reference ref_;
   bool correction_;
-  int solids_;
+  SolidNeighbours solids_;
   bool spp_;
   Vec3 rho_g_;
   double threshold_;

@@ -28,12 +28,12 @@ struct PpeProblem {
   /// their neighbours' rows as Dirichlet values, as free-surface neighbours do with p = 0.
   const std::vector<std::uint8_t>* fixed = nullptr;
   /// Neumann walls: wall and dummy neighbours (not unknowns) enter a row with the mirrored
-  /// p_j = p_i + rho g.(r_j - r_i), a known term (wall/NeumannWall.hpp).
+  /// p_j = p_i + rho g.(r_j - r_i), a known term (NeumannWall, wall/WallPressure.hpp).
   bool mirror_solids = false;
-  /// Space potential (numerics.free_surface): every row with a thin neighbourhood gets a
-  /// virtual neighbour at p = 0 of weight spp_scale max(0, n0 - n_i) (LevelConstants).
-  bool space_potential = false;
-  double space_potential_scale = 1.0;  ///< numerics.space_potential_scale, times spp_scale
+  /// Space potential (numerics.free_surface), 0: off; else every row with a thin neighbourhood
+  /// gets a virtual neighbour at p = 0 of weight space_potential spp_scale max(0, n0 - n_i)
+  /// (numerics.space_potential_scale; spp_scale: LevelConstants).
+  double space_potential = 0;
   Vec3 gravity = Vec3::Zero();
 };
 

@@ -18,8 +18,7 @@ void MixedSource::compute(const SourceInput& in, std::vector<double>& s) const {
     if (!in.unknown[i]) continue;
     const double div = ops::divergence(in.parts.pos, in.parts.vel, in.nl, in.c, i,
                                        ops::Stored{in.pair_w.data() + in.nl.start[i]});
-    const double dn = in.compression_only ? std::max(0.0, in.parts.n[i] - n0) : in.parts.n[i] - n0;
-    s[i] = (1.0 - gamma_) * rho / dt * div - gamma_ * rho / (dt * dt) * dn / n0;
+    s[i] = (1.0 - gamma_) * rho / dt * div - gamma_ * rho / (dt * dt) * in.densityExcess(i) / n0;
   }
 }
 
@@ -42,7 +41,7 @@ void HighOrderSource::compute(const SourceInput& in, std::vector<double>& s) con
     }
     double rate = dndt / in.c.n_rate;
     if (ecs_) {
-      const double e = (in.compression_only ? std::max(0.0, in.parts.n[i] - n0) : in.parts.n[i] - n0) / n0;
+      const double e = in.densityExcess(i) / n0;
       rate += std::abs(e) * dndt / in.c.n_rate + std::abs(dndt / in.c.n_rate) * e;
     }
     s[i] = -rho / dt * rate;

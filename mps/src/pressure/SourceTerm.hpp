@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,12 +20,16 @@ struct SourceInput {
   const std::vector<double>& pair_w;       ///< W(|r_ij|) of every neighbour-list entry
   const std::vector<std::int32_t>& rows;   ///< particles that get a PPE row
   const std::vector<std::uint8_t>& unknown;
-  double dt;         ///< the step
-  double dt_source;  ///< the time scale of the source: dt, or longer (time-scale correction)
+  double dt_source;  ///< the time scale of the source: the step, or longer (time-scale correction)
   double density;
   /// Space potential: a neighbourhood short of n0 is the free surface's, not an expansion: the
   /// density error counts only where n > n0.
   bool compression_only = false;
+  /// n*_i - n0, or its positive part with compression_only.
+  double densityExcess(std::size_t i) const {
+    const double dn = parts.n[i] - c.n0;
+    return compression_only ? std::max(0.0, dn) : dn;
+  }
 };
 
 /// Strategy for the right-hand side s_i of the PPE  <lap p>_i - rho kappa/dt^2 p_i = s_i,

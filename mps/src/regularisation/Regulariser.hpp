@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -46,6 +47,34 @@ class Regulariser {
 /// Applies dv and dx (dx: dt * dv when move_with_velocity) to the fluid, returning the change
 /// of kinetic plus potential energy: sum_i m [ (|v_i + dv_i|^2 - |v_i|^2) / 2 - g . dx_i ].
 double applyCorrection(RegulariseContext& ctx, bool move_with_velocity, bool change_velocity);
+
+/// A pair model (collisions, dynamic stabilisation): for every fluid particle i,
+///   dv_i = (sum over the neighbours j closer than `radius` of the pair's term) / divisor,
+/// the term added by pair(i, j, r_ij, |r_ij|, du), which returns whether the pair counted; the
+/// velocities change by dv and the positions by dt dv when any pair counted.
+template <class Pair>
+RegulariseStats correctClosePairs(RegulariseContext& ctx, double radius, double divisor, const Pair& pair) {
+  const double r2max = radius * radius;
+  const auto& x = ctx.parts.pos;
+  long count = 0;
+  const long nf = long(ctx.fluid.size());
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (long f = 0; f < nf; ++f) {
+    const std::size_t i = std::size_t(ctx.fluid[f]);
+    Vec3 du = Vec3::Zero();
+    for (auto j : ctx.nl.of(i)) {
+      const Vec3 r = x[j] - x[i];
+      const double r2 = r.squaredNorm();
+      if (r2 >= r2max || r2 <= 0) continue;
+      if (pair(i, std::size_t(j), r, std::sqrt(r2), du)) ++count;
+    }
+    ctx.dv[i] = du / divisor;
+  }
+  RegulariseStats st;
+  st.events = count;
+  if (count > 0) st.energy = applyCorrection(ctx, true, true);
+  return st;
+}
 
 /// The regularisers a scene asks for, in the order they run.
 std::vector<std::unique_ptr<Regulariser>> makeRegularisers(const Scene& scene);

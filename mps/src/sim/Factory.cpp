@@ -27,7 +27,7 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
   m.wall = makeWallPressure(n.wall_pressure);
   m.gradient = std::make_unique<PressureGradient>(n.gradient, n.gradient_correction,
                                                   n.gradient_correction_threshold,
-                                                  int(m.wall->inGradient()), scene.density * scene.gravity,
+                                                  m.wall->inGradient(), scene.density * scene.gravity,
                                                   n.free_surface == FreeSurface::SpacePotential);
   m.regularisers = makeRegularisers(scene);
   return std::make_unique<Level>(generateParticles(g), spacing,

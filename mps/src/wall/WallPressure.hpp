@@ -7,6 +7,7 @@
 #include "level/Particles.hpp"
 #include "neighbors/NeighborList.hpp"
 #include "operators/LevelConstants.hpp"
+#include "pressure/PressureGradient.hpp"
 #include "scene/Scene.hpp"
 
 namespace overmps {
@@ -19,9 +20,8 @@ class WallPressure {
   virtual bool wallsAreUnknowns() const = 0;
   /// Fluid rows see solid neighbours as the hydrostatic mirror of p_i.
   virtual bool mirrorsSolids() const = 0;
-  /// How the pressure gradient of a fluid particle sees a solid neighbour (PressureGradient).
-  enum class InGradient { Value, Mirror, AtLeastMirror };
-  virtual InGradient inGradient() const = 0;
+  /// How the pressure gradient of a fluid particle sees a solid neighbour.
+  virtual SolidNeighbours inGradient() const = 0;
   /// After the PPE: the pressures of the wall particles (`wet`: those with a row) and dummies.
   virtual void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c,
                       const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const = 0;
@@ -34,7 +34,7 @@ class DummyLayerWall : public WallPressure {
  public:
   bool wallsAreUnknowns() const override { return true; }
   bool mirrorsSolids() const override { return false; }
-  InGradient inGradient() const override { return InGradient::Value; }
+  SolidNeighbours inGradient() const override { return SolidNeighbours::Value; }
   void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c,
               const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
 };
@@ -50,7 +50,7 @@ class NeumannWall : public WallPressure {
  public:
   bool wallsAreUnknowns() const override { return false; }
   bool mirrorsSolids() const override { return true; }
-  InGradient inGradient() const override { return InGradient::Mirror; }
+  SolidNeighbours inGradient() const override { return SolidNeighbours::Mirror; }
   void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c,
               const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
 };
@@ -63,7 +63,7 @@ class PushingWall : public WallPressure {
  public:
   bool wallsAreUnknowns() const override { return true; }
   bool mirrorsSolids() const override { return false; }
-  InGradient inGradient() const override { return InGradient::AtLeastMirror; }
+  SolidNeighbours inGradient() const override { return SolidNeighbours::AtLeastMirror; }
   void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c,
               const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
 };
