@@ -112,7 +112,7 @@ TEST(CheckpointFile, RefusesCorruptTruncatedOrForeignFiles) {
 }
 
 // A small dam break (a 0.25 m column in the 0.6 m tank of hydrostatic.yaml) whose front runs
-// into a fine region: fast particles, births and removals, and (max_dt 5 ms) coarse steps the
+// into a fine region and out through its face at x = 0.4 (the removals): fast particles, births and removals, and (max_dt 5 ms) coarse steps the
 // fine level takes in two sub-steps, interpolating the coarse samples in time. Viscous
 // (0.01 m2/s) so that the viscous term weighs in the bits.
 namespace {
@@ -128,7 +128,7 @@ probes:
   pressure: {wall: [0.6, 0.15, 0.05]}
 overlap:
   spacing: 0.025
-  region: {min: [0.2, 0.0, 0.0], max: [0.5, 0.3, 0.3]}
+  region: {min: [0.2, 0.0, 0.0], max: [0.4, 0.3, 0.3]}
 )";
 
 Scene testScene(const std::string& name) {

@@ -22,11 +22,11 @@ class CheckpointError : public std::runtime_error {
 /// The checkpoint file format. A 32-byte header, then the payload:
 ///   "OVMPSCKP" | u32 version | u32 header size (32) | u64 payload size | u64 FNV-1a-64 of the payload
 /// The payload is a sequence of sections, each a 4-character tag and the values of the class
-/// that owns them (Particles, Level, ImaginaryCells, OverlapStats, RunStats, Simulation), in the machine's
+/// that owns them (Particles, Level, ImaginaryCells, Exchange, OverlapStats, RunStats, Simulation), in the machine's
 /// byte order; a vector is its u64 length and then its elements.
 namespace checkpoint {
 constexpr char kMagic[8] = {'O', 'V', 'M', 'P', 'S', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;
 constexpr std::size_t kHeaderSize = 32;
 /// FNV-1a, 64 bit: h = (h ^ byte) * 1099511628211, from 14695981039346656037.
 std::uint64_t fnv1a(const char* data, std::size_t size);

@@ -1,20 +1,63 @@
 #include "overlap/Exchange.hpp"
 
-#include <vector>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "output/Checkpoint.hpp"
 
 namespace overmps {
 
-int Exchange::removal(Level& fine) {
-  auto& p = fine.particles();
-  std::vector<std::uint8_t> out(p.size(), 0);
-  int n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fluid && !cells_.region().contains(p.pos[i])) out[i] = 1, ++n;
-  if (n > 0) p.erase(out);
+Exchange::Exchange(const Scene& scene, const ImaginaryCells& cells, const Level& coarse)
+    : cells_(cells),
+      coarse_(coarse),
+      clearance_(scene.overlap->birth_clearance),
+      flux_(scene.overlap->exchange == OverlapExchange::Flux),
+      ratio_(std::pow(scene.spacing / scene.overlap->spacing, 3)),
+      owed_(cells.faces().size() + 1, 0.0),
+      total_(owed_.size()),
+      interval_(owed_.size()),
+      inflow_(cells.size(), 0.0),
+      coarse_in_region_(coarseInRegion()) {}
+
+std::size_t Exchange::coarseInRegion() const {
+  const auto& p = coarse_.particles();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) n += p.kind[i] == Kind::Fluid && cells_.inside(p.pos[i]);
   return n;
 }
 
-int Exchange::birth(Level& fine) {
+void Exchange::book(int side, long FaceFlux::*what, double owed_change) {
+  const auto s = std::size_t(side < 0 ? int(owed_.size()) - 1 : side);
+  ++(total_[s].*what);
+  ++(interval_[s].*what);
+  owed_[s] += owed_change;
+}
+
+std::vector<FaceFlux> Exchange::takeInterval() {
+  std::vector<FaceFlux> v(interval_.size());
+  std::swap(v, interval_);
+  return v;
+}
+
+void Exchange::countCoarse(double dt) {
+  const auto& p = coarse_.particles();
+  long net = 0;
+  std::uint64_t now = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    const bool in = cells_.inside(p.pos[i]);
+    const Vec3 before = p.pos[i] - dt * p.vel[i];
+    const bool wasIn = cells_.inside(before);
+    now += in;
+    if (in && !wasIn) book(cells_.sideBeyond(before), &FaceFlux::coarse_in, ratio_), ++net;
+    if (!in && wasIn) book(cells_.sideBeyond(p.pos[i]), &FaceFlux::coarse_out, -ratio_), --net;
+  }
+  unattributed_ += (long(now) - long(coarse_in_region_)) - net;
+  coarse_in_region_ = now;
+}
+
+int Exchange::birth(Level& fine, double dt) {
   auto& p = fine.particles();
   std::vector<std::uint8_t> occupied(cells_.size(), 0);
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -24,10 +67,10 @@ int Exchange::birth(Level& fine) {
   }
   // The clearance: a particle just across the cell's face would otherwise get a twin.
   const double clear = clearance_ * cells_.spacing();
-  int n = 0;
   const std::size_t before = p.size();
-  for (std::size_t k = 0; k < cells_.size(); ++k) {
-    if (!cells_.outer(k) || occupied[k] || !cells_.covered(k)) continue;
+  auto eligible = [&](std::size_t k) {
+    if (occupied[k]) return false;
+    if (!flux_ && (!cells_.outer(k) || !cells_.covered(k))) return false;
     bool near = false;
     if (clear > 0) {
       fine.cells().forEachWithin(p.pos, cells_.centre(k), clear, [&](std::int32_t j) {
@@ -35,12 +78,120 @@ int Exchange::birth(Level& fine) {
       });
       for (std::size_t j = before; j < p.size() && !near; ++j) near = (p.pos[j] - cells_.centre(k)).norm() < clear;
     }
-    if (near) continue;
+    return !near;
+  };
+  auto bear = [&](std::size_t k) {
     p.add(cells_.centre(k), Kind::Fluid, cells_.uCell(k));
     p.p.back() = cells_.pCell(k);
-    ++n;
+    book(cells_.face(k), &FaceFlux::fine_in, -1.0);
+  };
+  int n = 0;
+  if (!flux_) {
+    for (std::size_t k = 0; k < cells_.size(); ++k)
+      if (eligible(k)) bear(k), ++n;
+    return n;
+  }
+  const auto& faces = cells_.faces();
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    if (!cells_.outer(k)) continue;
+    const auto& f = faces[std::size_t(cells_.face(k))];
+    const double inward = -f.side * cells_.uCell(k)[f.axis];
+    inflow_[k] = std::clamp(inflow_[k] + cells_.chi(k) * std::max(0.0, inward) * dt / cells_.spacing(), -1.0, 2.0);
+  }
+  std::vector<std::size_t> order, inner;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    if (owed_[f] < 0.5) continue;
+    order.clear(), inner.clear();
+    for (std::size_t k = 0; k < cells_.size(); ++k)
+      if (std::size_t(cells_.face(k)) == f && !occupied[k]) {
+        if (cells_.outer(k) ? cells_.chi(k) > 0 : cells_.covered(k)) (cells_.outer(k) ? order : inner).push_back(k);
+      }
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return inflow_[a] > inflow_[b]; });
+    // What the inflow cells cannot take (a sparse coarse front covers few of them) goes into
+    // the holes of the band behind them, nearest to F first.
+    const auto& face = faces[f];
+    auto depth = [&](std::size_t k) { return std::abs(cells_.centre(k)[face.axis] - face.at); };
+    std::stable_sort(inner.begin(), inner.end(), [&](auto a, auto b) { return depth(a) < depth(b); });
+    order.insert(order.end(), inner.begin(), inner.end());
+    for (auto k : order) {
+      if (owed_[f] < 0.5) break;
+      if (!eligible(k)) continue;
+      bear(k);
+      if (cells_.outer(k)) inflow_[k] -= 1.0;
+      ++n;
+    }
   }
   return n;
+}
+
+int Exchange::removal(Level& fine) {
+  auto& p = fine.particles();
+  std::vector<std::uint8_t> out(p.size(), 0);
+  int n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    // flux: a particle in a wall stays the fine level's to push back (as a uniform run's does)
+    // unless it went through; cells, the method before: every particle outside the box goes.
+    if (flux_ ? cells_.inside(p.pos[i]) && !cells_.pastWalls(p.pos[i]) : cells_.region().contains(p.pos[i])) continue;
+    out[i] = 1, ++n;
+    book(cells_.sideBeyond(p.pos[i]), &FaceFlux::fine_out, 1.0);
+  }
+  if (flux_) {
+    // The fine level holds more than the coarse flux through F brought: the particles in F's
+    // covered inflow cells nearest to F go first (they move with the coarse flow there).
+    const auto& faces = cells_.faces();
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      if (owed_[f] > -0.5) continue;
+      near.clear();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != Kind::Fluid || out[i]) continue;
+        const auto c = cells_.cellOf(p.pos[i]);
+        if (c < 0 || std::size_t(cells_.face(std::size_t(c))) != f || !cells_.outer(std::size_t(c)) ||
+            !cells_.covered(std::size_t(c)))
+          continue;
+        near.emplace_back(std::abs(p.pos[i][faces[f].axis] - faces[f].at), i);
+      }
+      std::sort(near.begin(), near.end());
+      for (const auto& [d, i] : near) {
+        if (owed_[f] > -0.5) break;
+        out[i] = 1, ++n;
+        book(int(f), &FaceFlux::fine_out, 1.0);
+      }
+    }
+  }
+  if (n > 0) p.erase(out);
+  return n;
+}
+
+void Exchange::trim(Level& fine) {
+  removal(fine);
+  std::fill(owed_.begin(), owed_.end(), 0.0);
+  std::fill(total_.begin(), total_.end(), FaceFlux{});
+  std::fill(interval_.begin(), interval_.end(), FaceFlux{});
+}
+
+void Exchange::save(CheckpointWriter& w) const {
+  w.tag("EXCH");
+  w.put(owed_);
+  w.put(total_);
+  w.put(interval_);
+  w.put(inflow_);
+  w.put(coarse_in_region_);
+  w.put(unattributed_);
+}
+
+void Exchange::load(CheckpointReader& r) {
+  r.tag("EXCH");
+  const std::size_t sides = owed_.size(), cells = inflow_.size();
+  r.get(owed_);
+  r.get(total_);
+  r.get(interval_);
+  r.get(inflow_);
+  r.get(coarse_in_region_);
+  r.get(unattributed_);
+  r.require(owed_.size() == sides && total_.size() == sides && interval_.size() == sides && inflow_.size() == cells,
+            "the exchange's books are for another region");
 }
 
 }  // namespace overmps

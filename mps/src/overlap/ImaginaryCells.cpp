@@ -12,6 +12,7 @@ namespace overmps {
 ImaginaryCells::ImaginaryCells(const Scene& scene, const Level& coarse)
     : coarse_(coarse),
       region_(scene.overlap->region),
+      shell_(scene.tank),
       l_f_(scene.overlap->spacing),
       chi0_(scene.overlap->chi0),
       depth_(scene.overlap->band_layers * scene.overlap->spacing),
@@ -19,6 +20,8 @@ ImaginaryCells::ImaginaryCells(const Scene& scene, const Level& coarse)
       rho_g_(scene.density * scene.gravity),
       hydrostatic_sampling_(scene.overlap->hydrostatic_sampling) {
   const double eps = 1e-9;
+  shell_.min.array() -= scene.numerics.wall_layers * l_f_;
+  shell_.max.array() += scene.numerics.wall_layers * l_f_;
   for (int a = 0; a < 3; ++a) {
     lo_[a] = long(std::ceil((region_.min[a] - origin_[a]) / l_f_ - eps));
     hi_[a] = long(std::floor((region_.max[a] - origin_[a]) / l_f_ + eps));  // exclusive
@@ -79,6 +82,22 @@ bool ImaginaryCells::nearTruncatedFace(const Vec3& x) const {
   return false;
 }
 
+bool ImaginaryCells::inside(const Vec3& x) const {
+  for (const auto& f : faces_)
+    if (f.side * (x[f.axis] - f.at) > 0) return false;
+  return true;
+}
+
+int ImaginaryCells::sideBeyond(const Vec3& x) const {
+  double beyond = 0;
+  int side = int(faces_.size());
+  for (std::size_t f = 0; f < faces_.size(); ++f) {
+    const double d = faces_[f].side * (x[faces_[f].axis] - faces_[f].at);
+    if (d > beyond) beyond = d, side = int(f);
+  }
+  return side;
+}
+
 double ImaginaryCells::coveredFraction(const Level& coarse, const Vec3& c, double l_f) {
   const auto& parts = coarse.particles();
   const double R = 0.5 * coarse.spacing(), r = 0.5 * l_f;
@@ -131,7 +150,7 @@ double ImaginaryCells::coarseVolumeInRegion() const {
   const auto& p = coarse_.particles();
   std::size_t n = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fluid && region_.contains(p.pos[i])) ++n;
+    if (p.kind[i] == Kind::Fluid && inside(p.pos[i])) ++n;
   return double(n) * std::pow(coarse_.spacing(), 3);
 }
 

@@ -45,6 +45,17 @@ class ImaginaryCells {
   std::int64_t cellOf(const Vec3& x) const;
   /// x lies within the band's depth of a truncated face (it may be outside the region).
   bool nearTruncatedFace(const Vec3& x) const;
+  /// x lies on the region's side of every truncated face: the region with its sides on the
+  /// tank's walls left open, so that a particle pushed into a wall there is still the region's
+  /// water (as it is in a uniform run). The books of the water (Exchange, the volume drift)
+  /// count by this.
+  bool inside(const Vec3& x) const;
+  /// x lies beyond the fine level's wall layers (wall_layers l_f out of the tank): a fine
+  /// particle there went through a wall.
+  bool pastWalls(const Vec3& x) const { return !shell_.contains(x); }
+  /// The truncated face x lies furthest beyond (an index into faces()), or faces().size()
+  /// when x is inside() (beyond a tank wall, if anywhere).
+  int sideBeyond(const Vec3& x) const;
 
   /// Samples the coarse level at every cell into snapshot s (0: start of the coarse step,
   /// 1: its end).
@@ -72,7 +83,7 @@ class ImaginaryCells {
   double hydrostatic(double p_sample, const Vec3& d) const {
     return hydrostatic_sampling_ && p_sample > 0 ? rho_g_.dot(d) : 0.0;
   }
-  /// Coarse water volume inside the region: coarse fluid particles there times l_c^3.
+  /// Coarse water volume in the region: coarse fluid particles inside() times l_c^3.
   double coarseVolumeInRegion() const;
 
   /// eqs. (12)-(15): sum over coarse fluid particles of the overlap of their cubes (edge
@@ -88,7 +99,7 @@ class ImaginaryCells {
     return (1 - theta_) * v[0][k] + theta_ * v[1][k];
   }
   const Level& coarse_;
-  Box region_;
+  Box region_, shell_;
   double l_f_, chi0_, depth_;
   std::vector<TruncatedFace> faces_;
   Vec3 origin_;                      // the fine lattice's cell origin (tank min)

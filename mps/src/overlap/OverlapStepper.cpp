@@ -8,15 +8,16 @@
 namespace overmps {
 
 OverlapStepper::OverlapStepper(const Scene& scene, const Level& coarse, std::unique_ptr<Level> fine)
-    : fine_(std::move(fine)),
+    : coarse_(coarse),
+      fine_(std::move(fine)),
       cells_(scene, coarse),
       band_(makeBand(scene, cells_)),
-      exchange_(cells_, scene.overlap->birth_clearance),
+      exchange_(scene, cells_, coarse),
       dt_cap_(scene.overlap->max_dt > 0 ? scene.overlap->max_dt
                                         : scene.max_dt * scene.overlap->spacing / scene.spacing),
       courant_(scene.courant),
       max_speed_(scene.numerics.max_speed) {
-  exchange_.removal(*fine_);
+  exchange_.trim(*fine_);
   fine_->setHooks(band_.get());
   cells_.sampleCoarse(1);
   fine_->prepare();
@@ -27,13 +28,14 @@ OverlapStepper::Advanced OverlapStepper::advance(double dt) {
   Advanced a;
   cells_.keepStart();  // the values sampled at the end of the last step are this one's start
   cells_.sampleCoarse(1);
+  exchange_.countCoarse(dt);
   const double umax = fine_->maxFluidSpeed();
   double dtf = std::min(dt, dt_cap_);
   if (umax > 0) dtf = std::min(dtf, courant_ * cells_.spacing() / umax);
   const int sub = std::max(1, int(std::ceil(dt / dtf - 1e-9)));
   for (int k = 1; k <= sub; ++k) {
     cells_.setTheta(double(k) / sub);
-    const int born = exchange_.birth(*fine_);
+    const int born = exchange_.birth(*fine_, dt / sub);
     stats_.births += born;
     if (born > 0) fine_->rebuildNeighbors();
     fine_->step(dt / sub);
@@ -60,8 +62,14 @@ void OverlapStepper::record(double time, double initial_volume) {
   const double drift = volumeDrift();
   // While only a trickle has entered the region the ratio means little.
   if (cells_.coarseVolumeInRegion() > 0.05 * initial_volume) stats_.drift_max = std::max(stats_.drift_max, std::abs(drift));
-  if (stats_.history.empty() || time >= stats_.history.back()[0] + 0.01 - 1e-12)
+  if (stats_.history.empty() || time >= stats_.history.back()[0] + 0.01 - 1e-12) {
     stats_.history.push_back({time, double(nf), double(stats_.births), double(stats_.removals), drift});
+    const double vc = std::pow(coarse_.spacing(), 3), vf = std::pow(cells_.spacing(), 3);
+    const auto flux = exchange_.takeInterval();
+    for (std::size_t s = 0; s < flux.size(); ++s)
+      stats_.sides.push_back({time, double(s), double(flux[s].coarse_in) * vc, double(flux[s].coarse_out) * vc,
+                              double(flux[s].fine_in) * vf, double(flux[s].fine_out) * vf, exchange_.owed()[s] * vf});
+  }
 }
 
 void OverlapStats::save(CheckpointWriter& w) const {
@@ -73,6 +81,7 @@ void OverlapStats::save(CheckpointWriter& w) const {
   w.put(fluid_max);
   w.put(drift_max);
   w.put(history);
+  w.put(sides);
 }
 
 void OverlapStats::load(CheckpointReader& r) {
@@ -84,17 +93,20 @@ void OverlapStats::load(CheckpointReader& r) {
   r.get(fluid_max);
   r.get(drift_max);
   r.get(history);
+  r.get(sides);
 }
 
 void OverlapStepper::save(CheckpointWriter& w) const {
   fine_->save(w);
   cells_.save(w);
+  exchange_.save(w);
   stats_.save(w);
 }
 
 void OverlapStepper::load(CheckpointReader& r) {
   fine_->load(r);
   cells_.load(r);
+  exchange_.load(r);
   stats_.load(r);
 }
 

@@ -21,6 +21,10 @@ struct OverlapStats {
   std::size_t fluid_initial = 0, fluid_max = 0;
   double drift_max = 0;  ///< max |V_fine - V_coarse,region| / V_coarse,region
   std::vector<std::array<double, 5>> history;  ///< t, fine fluid, births, removals, drift
+  /// Per history row and side of the region (Exchange): t, side, the coarse water in and out
+  /// and the fine water born and removed since the last row (m3), what the fine level owes
+  /// there (m3).
+  std::vector<std::array<double, 7>> sides;
   void save(CheckpointWriter& w) const;
   void load(CheckpointReader& r);
 };
@@ -53,6 +57,7 @@ class OverlapStepper {
   const Level& fine() const { return *fine_; }
   const ImaginaryCells& cells() const { return cells_; }
   const OverlapStats& stats() const { return stats_; }
+  const Exchange& exchange() const { return exchange_; }
   /// Fine water volume against the coarse water volume in the region: (V_f - V_c) / V_c.
   double volumeDrift() const;
 
@@ -61,6 +66,7 @@ class OverlapStepper {
   void load(CheckpointReader& r);
 
  private:
+  const Level& coarse_;
   std::unique_ptr<Level> fine_;
   ImaginaryCells cells_;
   std::unique_ptr<BandModel> band_;

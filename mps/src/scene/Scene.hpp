@@ -23,6 +23,7 @@ enum class Gradient { Minimum, Conservative, Difference };  ///< numerics.gradie
 enum class BandGradient { Difference, Conservative };       ///< overlap.gradient
 enum class VirtualNeighbour { Cell, Centroid };             ///< overlap.virtual_neighbour
 enum class Band { Buffer, Paper };                           ///< overlap.band
+enum class OverlapExchange { Flux, Cells };                  ///< overlap.exchange
 enum class VtkPrecision { Float32, Float64 };                ///< output.vtk_precision
 
 /// Bits of output.vtk_fields, the point arrays of a .vtu frame (bit i: the table's i-th word).
@@ -101,6 +102,11 @@ struct Overlap {
   /// (README, "Overlap: the band"): "paper" lets the fine floor pressure swing by thousands
   /// of Pa and diverges within 0.4 s at a stable time step; "buffer" holds it.
   Band band = Band::Buffer;
+  /// Births and removals: "flux" (they balance the coarse water that crossed each face,
+  /// overlap/Exchange.hpp) or "cells" (a birth in every empty covered inflow cell, removal of
+  /// every fine particle outside the box: the method before, whose fine water grew by 17 % while
+  /// the flow came in; docs/validation.md, "Overlapping MPS").
+  OverlapExchange exchange = OverlapExchange::Flux;
   /// Time-step cap of the fine level; 0: time.max_dt scaled by spacing / resolution.spacing
   /// (the stable step of a level shrinks with its spacing: README, "Still water").
   double max_dt = 0;

@@ -140,6 +140,8 @@ std::vector<SceneKey> makeTable() {
        "coarse pressures sampled at a point are moved there by rho g.d first"},
       {"overlap.band", SCENE_CHOICE(overlap->band, "buffer", "paper"), any(), "",
        "covered band particles take the coarse pressure (Dirichlet) and velocity; are solved by (16)-(18)"},
+      {"overlap.exchange", SCENE_CHOICE(overlap->exchange, "flux", "cells"), any(), "",
+       "births and removals balance the coarse flux through each face; a birth in every empty covered inflow cell"},
       {"overlap.max_dt", SCENE_FIELD(overlap->max_dt), nonNegative(), "s",
        "the fine level's step cap; 0: time.max_dt scaled by the spacing ratio"},
       {"overlap.band_pressure_shift", SCENE_FIELD(overlap->band_pressure_shift), closed(-1, 1), "m",

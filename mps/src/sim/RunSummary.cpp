@@ -2,14 +2,17 @@
 
 #include <omp.h>
 
+#include <cmath>
+
 #include "scene/SceneJson.hpp"
 #include "sim/Simulation.hpp"
 
 namespace overmps {
 namespace {
 
-/// run.json "overlap"; the fine level's phase times go into phase_times_s.fine.
-nlohmann::ordered_json overlapSummary(const OverlapStepper& o, nlohmann::ordered_json& phase_times) {
+/// run.json "overlap" (coarseVolume: l_c^3); the fine level's phase times go into
+/// phase_times_s.fine.
+nlohmann::ordered_json overlapSummary(const OverlapStepper& o, double coarseVolume, nlohmann::ordered_json& phase_times) {
   const auto& st = o.stats();
   const auto& f = o.fine().particles();
   auto hist = nlohmann::ordered_json::array();
@@ -18,6 +21,34 @@ nlohmann::ordered_json overlapSummary(const OverlapStepper& o, nlohmann::ordered
   phase_times["fine"] = {{"explicit", ft.explicit_s},         {"neighbors", ft.neighbors_s},
                          {"density_surface", ft.density_surface_s}, {"ppe_assembly", ft.ppe_assembly_s},
                          {"ppe_solve", ft.ppe_solve_s},       {"correction", ft.correction_s}};
+  // What crossed each side of the region, in all and per history row (m3).
+  const auto& faces = o.cells().faces();
+  const auto& ex = o.exchange();
+  const double vf = std::pow(o.cells().spacing(), 3);
+  auto sides = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < ex.sides(); ++k) {
+    nlohmann::ordered_json side;
+    if (k < faces.size()) {
+      const char axis = "xyz"[faces[k].axis];
+      side["name"] = std::string(1, axis) + " = " + nlohmann::json(faces[k].at).dump() + (faces[k].side > 0 ? " (max)" : " (min)");
+      Vec3 n = Vec3::Zero();
+      n[faces[k].axis] = faces[k].side;
+      side["normal"] = {n.x(), n.y(), n.z()};
+    } else {
+      side["name"] = "tank walls";
+    }
+    const auto& t = ex.total()[k];
+    side["coarse_in"] = double(t.coarse_in) * coarseVolume;
+    side["coarse_out"] = double(t.coarse_out) * coarseVolume;
+    side["fine_in"] = double(t.fine_in) * vf;
+    side["fine_out"] = double(t.fine_out) * vf;
+    side["owed"] = ex.owed()[k] * vf;
+    auto rows = nlohmann::ordered_json::array();
+    for (const auto& r : st.sides)
+      if (std::size_t(r[1]) == k) rows.push_back({r[0], r[2], r[3], r[4], r[5], r[6]});
+    side["rows"] = std::move(rows);
+    sides.push_back(std::move(side));
+  }
   return {{"spacing", o.cells().spacing()},
           {"imaginary_cells", o.cells().size()},
           {"inflow_cells", o.cells().inflowCells()},
@@ -31,7 +62,10 @@ nlohmann::ordered_json overlapSummary(const OverlapStepper& o, nlohmann::ordered
           {"fine_substeps", st.substeps},
           {"volume_drift", {{"final", o.volumeDrift()}, {"max_abs", st.drift_max}}},
           {"history_columns", {"time", "fine_fluid", "births", "removals", "volume_drift"}},
-          {"history", hist}};
+          {"history", hist},
+          {"side_columns", {"time", "coarse_in", "coarse_out", "fine_in", "fine_out", "owed"}},
+          {"sides", std::move(sides)},
+          {"coarse_unattributed", ex.unattributed()}};
 }
 
 }  // namespace
@@ -104,7 +138,7 @@ nlohmann::ordered_json runSummary(const Simulation& sim, const std::string& stat
                         {"ppe_solve", t.ppe_solve_s},
                         {"correction", t.correction_s}};
   if (const OverlapStepper* o = sim.overlap()) {
-    auto overlap = overlapSummary(*o, j["phase_times_s"]);
+    auto overlap = overlapSummary(*o, l3, j["phase_times_s"]);
     j["overlap"] = std::move(overlap);
   }
   j["scene"] = sceneToJson(scene);
