@@ -112,8 +112,9 @@ TEST(CheckpointFile, RefusesCorruptTruncatedOrForeignFiles) {
 }
 
 // A small dam break (a 0.25 m column in the 0.6 m tank of hydrostatic.yaml) whose front runs
-// into a fine region and out through its face at x = 0.4 (the removals): fast particles, births and removals, and (max_dt 5 ms) coarse steps the
-// fine level takes in two sub-steps, interpolating the coarse samples in time. Viscous
+// into a fine region and out through its face at x = 0.4: fast particles, births and
+// removals, and (max_dt 5 ms) coarse steps the fine level takes in two sub-steps,
+// interpolating the coarse samples in time. Viscous
 // (0.01 m2/s) so that the viscous term weighs in the bits.
 namespace {
 const char* kDamBreak = R"(name: dam-break-overlap
