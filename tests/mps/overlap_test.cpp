@@ -154,12 +154,12 @@ TEST(PaperBand, VirtualNeighbourAtTheCentroidMakesTheLaplacianExactForALinearPre
 
 // The exchange's books (overlap/Exchange.hpp) on a front that enters the region through a
 // truncated face: overlap-overturn.yaml (coarse 0.05 m, fine 0.025 m, region [0, 1] x [0, 0.2]
-// x [0, 0.7], the front through x = 1.0 from 0.42 s on) to 0.6 s, single thread (15 s of CPU).
-// With overlap.exchange: flux the fine water born through each face equals the coarse water
-// that crossed it to within 2 % of what went through; births in every empty covered inflow
-// cell (exchange: cells, the method before) leave the fine level 17 % short there (the coarse
-// front is sparse, so few inflow cells are covered while it passes), which the same measure
-// sees.
+// x [0, 0.7], the front through x = 1.0 from about 0.5 s on) to 0.7 s, single thread (20 s of
+// CPU). With overlap.exchange: flux the fine water born through each face equals the coarse
+// water that crossed it to within 2 % of what went through (measured: 0 of 944 fine particles);
+// births in every empty covered inflow cell (exchange: cells, the method before) do not follow
+// the coarse flux (measured: 52 of 944 too many under the numerics defaults, 17 % too few under
+// the plain method at 0.6 s), which the same measure sees.
 namespace {
 struct FaceBalance {
   double throughput = 0;  // coarse water through the face, in and out, in fine particles
@@ -168,7 +168,7 @@ struct FaceBalance {
 std::vector<FaceBalance> runThroughFront(const std::string& exchange, double& drift) {
   const std::string scene = std::string(OVERMPS_CASES) + "/../../tests/stress/scenes/overlap-overturn.yaml";
   Simulation sim(loadScene(scene, {"overlap.exchange=" + exchange, "output.vtk_interval=0"}));
-  while (sim.time() < 0.6 - 1e-9)
+  while (sim.time() < 0.7 - 1e-9)
     if (!sim.step(sim.nextDt())) ADD_FAILURE() << "step failed at " << sim.time();
   const auto& ex = sim.overlap()->exchange();
   const double ratio = 8.0;  // (0.05 / 0.025)^3
@@ -188,11 +188,11 @@ TEST(Exchange, BirthsAndRemovalsBalanceTheCoarseFluxThroughEachFace) {
   double drift = 0;
   const auto faces = runThroughFront("flux", drift);
   ASSERT_EQ(faces.size(), 2u);                 // x = 1.0 and z = 0.7
-  EXPECT_GT(faces[0].throughput, 8.0 * 100);   // the front came through x = 1.0 (measured 170 coarse)
+  EXPECT_GT(faces[0].throughput, 8.0 * 100);   // the front came through x = 1.0 (measured 118 coarse)
   for (std::size_t f = 0; f < faces.size(); ++f)
     EXPECT_LE(std::abs(faces[f].imbalance), 0.02 * faces[f].throughput + 1.0) << "face " << f;
   EXPECT_LT(std::abs(drift), 0.05);  // the rest: coarse particles in the walls (measured 0.3 %)
 
   const auto before = runThroughFront("cells", drift);
-  EXPECT_GT(before[0].imbalance, 0.1 * before[0].throughput);  // the measure sees a shortfall
+  EXPECT_GT(std::abs(before[0].imbalance), 0.02 * before[0].throughput + 1.0);  // the measure sees it
 }

@@ -220,8 +220,8 @@ TEST(SceneKeys, ModesAreWordsOfTheTable) {
     }
   }
   // numerics.gradient, .source, .shifting, .wall_pressure, .free_surface, output.vtk_precision,
-  // overlap.gradient, .virtual_neighbour, .band
-  EXPECT_EQ(modes, 9);
+  // overlap.gradient, .virtual_neighbour, .band, .exchange
+  EXPECT_EQ(modes, 10);
   EXPECT_EQ(loadSceneFromString(kGood, "g.yaml", {"numerics.gradient=conservative"}).numerics.gradient,
             Gradient::Conservative);
 }

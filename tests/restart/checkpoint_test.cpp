@@ -112,7 +112,7 @@ TEST(CheckpointFile, RefusesCorruptTruncatedOrForeignFiles) {
 }
 
 // A small dam break (a 0.25 m column in the 0.6 m tank of hydrostatic.yaml) whose front runs
-// into a fine region and out through its face at x = 0.4: fast particles, births and
+// into a fine region and out through its face at x = 0.4 (from 0.2 s on): fast particles, births and
 // removals, and (max_dt 5 ms) coarse steps the fine level takes in two sub-steps,
 // interpolating the coarse samples in time. Viscous
 // (0.01 m2/s) so that the viscous term weighs in the bits.
@@ -196,7 +196,7 @@ TEST_P(Restart, RepeatsTheContinuousRunBitForBit) {
 INSTANTIATE_TEST_SUITE_P(Cases, Restart,
                          ::testing::Values(RestartCase{"hydrostatic.yaml", 40, 17, false},
                                            RestartCase{"hydrostatic-overlap.yaml", 50, 31, false},  // still water: the buffer band births none
-                                           RestartCase{"dam-break-overlap", 40, 25, true}),
+                                           RestartCase{"dam-break-overlap", 60, 50, true}),
                          [](const auto& info) {
                            std::string s = info.param.scene;
                            for (auto& ch : s)
