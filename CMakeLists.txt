@@ -36,7 +36,8 @@ endif()
 set(OVERMPS_SHARE ${CMAKE_INSTALL_DATADIR}/overmps)
 install(DIRECTORY mps/cases/ DESTINATION ${OVERMPS_SHARE}/cases FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY foamCases/damBreakObstacle DESTINATION ${OVERMPS_SHARE}/foamCases USE_SOURCE_PERMISSIONS
-        REGEX "/(processor[0-9]+|postProcessing|log\\.[^/]*|polyMesh|[0-9.]+|tank\\.msh|heightProbes|\\.gitignore)$" EXCLUDE)
+        REGEX "/(processor[0-9]+|postProcessing|log\\.[^/]*|polyMesh|[0-9.]+)$" EXCLUDE
+        REGEX "/(tank\\.msh|heightProbes|\\.gitignore)$" EXCLUDE)
 install(FILES compare/criteria/ci.yaml DESTINATION ${OVERMPS_SHARE}/criteria)
 install(PROGRAMS tools/paraview-views DESTINATION ${OVERMPS_SHARE}/tools)
 install(FILES README.md CHANGELOG.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -59,13 +59,17 @@ cat >"$d/fake.json" <<'JSON'
 ]}
 JSON
 "$script" --tabulate "$d/fake.json" >"$d/tab.txt" 2>&1 || bad "--tabulate exits $?: $(tail -3 "$d/tab.txt")"
-expect "$d/tab.txt" "ovl-0.04+0.02-small / uni-0.02: wall 0.25 (CPU 0.25), P1 peak +2.5 %  [target: wall <= 0.35, |P1 diff| <= 3 %: met]"
+want="ovl-0.04+0.02-small / uni-0.02: wall 0.25 (CPU 0.25), P1 peak +2.5 %  "
+expect "$d/tab.txt" "${want}[target: wall <= 0.35, |P1 diff| <= 3 %: met]"
 expect "$d/tab.txt" "ovl-0.04+0.02-large / uni-0.02: n/a (ovl-0.04+0.02-large diverged, uni-0.02 ok)"
-expect "$d/tab.txt" "MPS / VOF at 0.02 m: uni-0.02 / vof-0.02: solver wall 0.50 (whole process 0.46, CPU 0.50); P1 peak error 78.0 % vs 20.0 %; H2 NMAE 10.0 % vs 5.0 %  [target: faster, P1 error no worse: missed]"
+want="MPS / VOF at 0.02 m: uni-0.02 / vof-0.02: solver wall 0.50 (whole process 0.46, CPU 0.50); "
+want+="P1 peak error 78.0 % vs 20.0 %; H2 NMAE 10.0 % vs 5.0 %  "
+expect "$d/tab.txt" "${want}[target: faster, P1 error no worse: missed]"
 expect "$d/tab.txt" "uniform 0.02: 450 k particle-steps/s on 2 threads  [target >= 400 k: met]"
 grep -q "at 0.04 m" "$d/tab.txt" && bad "a VOF run without its uniform MPS twin got a ratio"
 [ -f "$d/fake.md" ] || bad "no fake.md"
-expect "$d/fake.md" "| uni-0.02 | 176 562 | 1000 | 400.0 | 410.0 | 800.0 | 500 | 450 k | 80.0 (120) | 20000 (0.440) | +78.0 % | +25 | 10.0 % | 1.0 → 2.0 (2.0) | ok |"
+want="| uni-0.02 | 176 562 | 1000 | 400.0 | 410.0 | 800.0 | 500 | 450 k | 80.0 (120) | 20000 (0.440) | "
+expect "$d/fake.md" "${want}+78.0 % | +25 | 10.0 % | 1.0 → 2.0 (2.0) | ok |"
 expect "$d/fake.md" "| ovl-0.04+0.02-small | 60 000 (fine ≤ 25 000) | 1000 (+2100 fine) |"
 # the plots are overmps-compare's (compare-all; its Pareto front: tests/compare, Plotter.*):
 # a results file without compare-all says there is none, and the bench draws none of its own

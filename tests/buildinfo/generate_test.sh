@@ -9,7 +9,8 @@ d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
 fail=0
 commit_of() {  # commit_of SOURCE_DIR [OVERRIDE]: the commit() the generator writes
   cmake -DSOURCE_DIR="$1" -DOUT="$d/out.cpp" -DTEMPLATE="$tpl" -DVERSION=9.9.9 -DBUILD_TYPE=Test \
-        "-DCOMPILER=cc 1" "-DCOMMIT_OVERRIDE=${2:-}" -P "$gen" >/dev/null 2>&1 || { echo "generate.cmake failed"; return; }
+        "-DCOMPILER=cc 1" "-DCOMMIT_OVERRIDE=${2:-}" -P "$gen" >/dev/null 2>&1 ||
+    { echo "generate.cmake failed"; return; }
   sed -n 's/.*commit() { return "\(.*\)"; }.*/\1/p' "$d/out.cpp"
 }
 expect() {  # expect LABEL GOT WANT_REGEX
@@ -30,7 +31,8 @@ if git -C "$src" rev-parse --show-toplevel >/dev/null 2>&1 &&
   expect "a clean repository" "$(commit_of "$d/repo")" "$h"
   echo b >"$d/repo/f"
   expect "a changed tracked file" "$(commit_of "$d/repo")" "$h-dirty"
-  grep -q 'version() { return "9.9.9"; }' "$d/out.cpp" && echo "ok    version written" || { echo "FAIL  version"; fail=1; }
+  grep -q 'version() { return "9.9.9"; }' "$d/out.cpp" && echo "ok    version written" ||
+    { echo "FAIL  version"; fail=1; }
 else
   echo "skip  $src is not a git work tree: the git cases are not checked"
 fi

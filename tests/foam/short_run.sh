@@ -85,7 +85,8 @@ done
 # H4 stands in the column at rest: h = sum(alpha) dz ~ 0.55 at the first step
 h4=$(awk '/^# Probe 1 /{ s = $0; sub(/.*\(/, "", s); split(s, c, " "); z1 = c[3] }
           /^# Probe 0 /{ s = $0; sub(/.*\(/, "", s); split(s, c, " "); z0 = c[3] }
-          !/^#/ { s = 0; for (i = 2; i <= NF; i++) s += $i; print s * (z1 - z0); exit }' "$pp/heightH4/0/alpha.water" 2>/dev/null)
+          !/^#/ { s = 0; for (i = 2; i <= NF; i++) s += $i; print s * (z1 - z0); exit }' \
+         "$pp/heightH4/0/alpha.water" 2>/dev/null)
 awk -v h="${h4:-0}" 'BEGIN { exit !(h > 0.54 && h < 0.56) }' && ok "H4 at the first step: $h4 m (0.55 +- 0.01)" ||
     bad "H4 at the first step is ${h4:-?} m, not ~0.55"
 

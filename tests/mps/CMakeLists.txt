@@ -20,7 +20,8 @@ gtest_discover_tests(mps_run_test PROPERTIES LABELS mps-run DISCOVERY_TIMEOUT 30
 # and the JSON Schema of `overmps schema` accepts the shipped scenes and refuses faults
 # (skipped without Debian's python3-jsonschema).
 add_test(NAME SceneKeys.DocsAreGenerated
-  COMMAND bash -c "diff -u '${CMAKE_SOURCE_DIR}/docs/scene-keys.md' <('$<TARGET_FILE:overmps>' schema --markdown) || { echo 'docs/scene-keys.md is stale: build/bin/overmps schema --markdown > docs/scene-keys.md'; exit 1; }")
+  COMMAND bash -c "diff -u '${CMAKE_SOURCE_DIR}/docs/scene-keys.md' <('$<TARGET_FILE:overmps>' schema --markdown) || \
+    { echo 'docs/scene-keys.md is stale: build/bin/overmps schema --markdown > docs/scene-keys.md'; exit 1; }")
 add_test(NAME SceneKeys.SchemaChecksScenes
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_schema_test.py $<TARGET_FILE:overmps> ${CMAKE_SOURCE_DIR})
 set_tests_properties(SceneKeys.DocsAreGenerated SceneKeys.SchemaChecksScenes PROPERTIES LABELS mps)

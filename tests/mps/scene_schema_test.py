@@ -22,7 +22,8 @@ def check(label, doc, valid):
     errors = list(validator.iter_errors(doc))
     if bool(errors) == valid:
         failed += 1
-        print(f"FAIL {label}: expected {'valid' if valid else 'invalid'}" + (f": {errors[0].message}" if errors else ""))
+        why = f": {errors[0].message}" if errors else ""
+        print(f"FAIL {label}: expected {'valid' if valid else 'invalid'}{why}")
     else:
         print(f"ok   {label}" + (f" ({errors[0].message})" if errors else ""))
 

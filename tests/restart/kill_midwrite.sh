@@ -52,7 +52,9 @@ check_files() {  # DIR ROUND
 import sys, os, xml.etree.ElementTree as ET, vtk
 pvd = sys.argv[1]
 for ds in ET.parse(pvd).getroot().findall('.//DataSet'):
-    r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(os.path.join(os.path.dirname(pvd), ds.get('file'))); r.Update()
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(os.path.join(os.path.dirname(pvd), ds.get('file')))
+    r.Update()
     if r.GetOutput().GetNumberOfPoints() == 0 or r.GetOutput().GetPointData().GetArray('pressure') is None:
         print('unreadable', ds.get('file')); sys.exit(1)
 PY
@@ -95,14 +97,17 @@ for r in 1 2 3 4 5 6 7 8; do
   rows=$(cat "$d/probes.csv" 2>/dev/null | wc -l)
 done
 "$bin" run --restart "$d" >>"$tmp/K.log" 2>&1; rc=$?
-[ $rc -eq 0 ] && ok "the last --restart ran to the end" || { bad "the last --restart exited $rc"; tail -5 "$tmp/K.log"; }
+[ $rc -eq 0 ] && ok "the last --restart ran to the end" ||
+  { bad "the last --restart exited $rc"; tail -5 "$tmp/K.log"; }
 check_files "$d" final
-cmp -s "$tmp/A/probes.csv" "$d/probes.csv" && ok "probes.csv equals the straight run's" || bad "probes.csv differs from the straight run's"
+cmp -s "$tmp/A/probes.csv" "$d/probes.csv" && ok "probes.csv equals the straight run's" ||
+  bad "probes.csv differs from the straight run's"
 # One checksum list for all frames of each run instead of a cmp per frame.
 (cd "$tmp/A" && md5sum vtk/*.vtu) >"$tmp/A.md5"
 (cd "$d" && md5sum vtk/*.vtu) >"$tmp/K.md5"
 cmp -s "$tmp/A.md5" "$tmp/K.md5" && ok "all $frames frames equal the straight run's" ||
-  bad "frames differ from the straight run's: $(diff "$tmp/A.md5" "$tmp/K.md5" | grep -c '^>') of $(wc -l <"$tmp/K.md5")"
+  bad "frames differ from the straight run's:" \
+      "$(diff "$tmp/A.md5" "$tmp/K.md5" | grep -c '^>') of $(wc -l <"$tmp/K.md5")"
 left=$(find "$d" -name '*.tmp' | wc -l)
 [ "$left" -eq 0 ] && ok "no temporary file left" || bad "$left temporary files left: $(find "$d" -name '*.tmp')"
 [ $fail -eq 0 ] && echo "kill_midwrite: all passed" || { echo "kill_midwrite: FAILED"; tail -20 "$tmp/K.log"; }

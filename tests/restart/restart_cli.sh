@@ -23,8 +23,10 @@ opts=(--threads 1 --set output.vtk_interval=0.03)
 same_as_A() {
   local dir=$1 what=$2 f
   cmp -s "$tmp/A/probes.csv" "$dir/probes.csv" && ok "$what: probes.csv equals the straight run's" ||
-    bad "$what: probes.csv differs from the straight run's ($(wc -l <"$dir/probes.csv") against $(wc -l <"$tmp/A/probes.csv") lines)"
-  cmp -s "$tmp/A/particles.pvd" "$dir/particles.pvd" && ok "$what: particles.pvd equal" || bad "$what: particles.pvd differs"
+    bad "$what: probes.csv differs from the straight run's" \
+        "($(wc -l <"$dir/probes.csv") against $(wc -l <"$tmp/A/probes.csv") lines)"
+  cmp -s "$tmp/A/particles.pvd" "$dir/particles.pvd" && ok "$what: particles.pvd equal" ||
+    bad "$what: particles.pvd differs"
   local n=0 differ=0
   for f in "$tmp"/A/vtk/*.vtu; do
     n=$((n + 1))
@@ -53,13 +55,17 @@ for sig in TERM INT; do
   want=$((RANDOM % 38 + 3))
   "$bin" run "$scene" --out "$d" --end-time 0.12 "${opts[@]}" >"$d.log" 2>&1 &
   pid=$!
-  while kill -0 $pid 2>/dev/null && [ "$(cat "$d/probes.csv" 2>/dev/null | wc -l)" -lt $((want + 2)) ]; do sleep 0.02; done
+  while kill -0 $pid 2>/dev/null && [ "$(cat "$d/probes.csv" 2>/dev/null | wc -l)" -lt $((want + 2)) ]; do
+    sleep 0.02
+  done
   kill -s $sig $pid 2>/dev/null
   wait $pid; rc=$?
   code=$([ $sig = TERM ] && echo 143 || echo 130)
   [ $rc -eq $code ] && ok "SIG$sig after $want+ steps: exit $rc" || bad "SIG$sig: exit $rc, want $code"
-  [ "$(status "$d")" = interrupted ] && ok "SIG$sig: run.json status interrupted" || bad "SIG$sig: run.json status '$(status "$d")'"
-  grep -q -- "--restart" "$d.log" && ok "SIG$sig: the log says how to continue" || bad "SIG$sig: no restart hint in the log"
+  [ "$(status "$d")" = interrupted ] && ok "SIG$sig: run.json status interrupted" ||
+    bad "SIG$sig: run.json status '$(status "$d")'"
+  grep -q -- "--restart" "$d.log" && ok "SIG$sig: the log says how to continue" ||
+    bad "SIG$sig: no restart hint in the log"
   "$bin" run --restart "$d" >>"$d.log" 2>&1 || { bad "SIG$sig: --restart exited $?"; tail -3 "$d.log"; }
   same_as_A "$d" "SIG$sig + restart"
 done
@@ -70,7 +76,8 @@ refused() {  # WHAT NEEDLE ARGS...
   local before; before=$(cd "$tmp/B" && cat probes.csv run.json particles.pvd | md5sum)
   "$bin" run "$@" >"$tmp/refused.log" 2>&1; local rc=$?
   [ $rc -eq 2 ] && ok "$what: exit 2" || bad "$what: exit $rc, want 2"
-  grep -q -- "$needle" "$tmp/refused.log" && ok "$what: message names $needle" || bad "$what: message: $(head -1 "$tmp/refused.log")"
+  grep -q -- "$needle" "$tmp/refused.log" && ok "$what: message names $needle" ||
+    bad "$what: message: $(head -1 "$tmp/refused.log")"
   [ "$(cd "$tmp/B" && cat probes.csv run.json particles.pvd | md5sum)" = "$before" ] && ok "$what: nothing changed" ||
     bad "$what: the run directory changed"
 }
@@ -90,7 +97,8 @@ for keys in "checkpoint_wall_s=0.05 checkpoint_steps=0" "checkpoint_wall_s=0 che
   d=$tmp/keys
   rm -rf "$d"
   set -- $keys
-  "$bin" run "$cases/hydrostatic.yaml" --out "$d" --end-time 0.12 --threads 1 --set "output.$1" --set "output.$2" >"$d.log" 2>&1 &
+  "$bin" run "$cases/hydrostatic.yaml" --out "$d" --end-time 0.12 --threads 1 --set "output.$1" --set "output.$2" \
+      >"$d.log" 2>&1 &
   pid=$!
   while kill -0 $pid 2>/dev/null && [ "$(cat "$d/probes.csv" 2>/dev/null | wc -l)" -lt 42 ]; do sleep 0.02; done
   kill -KILL $pid 2>/dev/null
@@ -98,7 +106,8 @@ for keys in "checkpoint_wall_s=0.05 checkpoint_steps=0" "checkpoint_wall_s=0 che
   "$bin" run --restart "$d" >"$d.log" 2>&1 || bad "$keys: --restart exited $?"
   step=$(sed -n 's/.*restart of .* (step \([0-9]*\)).*/\1/p' "$d.log")
   if [ "$1" = checkpoint_wall_s=0.05 ]; then
-    [ "${step:-0}" -gt 0 ] && ok "$keys: restarted from step $step" || bad "$keys: restarted from step '${step}', want > 0"
+    [ "${step:-0}" -gt 0 ] && ok "$keys: restarted from step $step" ||
+      bad "$keys: restarted from step '${step}', want > 0"
   else
     [ "$step" = 0 ] && ok "$keys: restarted from step 0" || bad "$keys: restarted from step '${step}', want 0"
   fi

@@ -10,11 +10,13 @@ d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
 fail=0; ok() { echo "ok    $*"; }; bad() { echo "FAIL  $*"; fail=1; }
 mkdir -p "$d/empty"
 "$py" "$views" --mps "$d/empty" --out "$d/v0" >"$d/log" 2>&1; rc=$?
-[ $rc -eq 2 ] && grep -q 'particles.pvd not found' "$d/log" && ok "no particles.pvd: exit 2" || bad "no particles.pvd: exit $rc: $(cat "$d/log")"
+[ $rc -eq 2 ] && grep -q 'particles.pvd not found' "$d/log" && ok "no particles.pvd: exit 2" ||
+  bad "no particles.pvd: exit $rc: $(cat "$d/log")"
 "$mps" run "$src/mps/cases/hydrostatic.yaml" --out "$d/run" --end-time 0.02 --threads 1 \
     --set output.vtk_interval=0.01 >"$d/run.log" 2>&1 || { bad "overmps run: $(tail -2 "$d/run.log")"; exit 1; }
 env -u DISPLAY "$py" "$views" --mps "$d/run" --out "$d/v0" >"$d/log" 2>&1; rc=$?
-[ $rc -eq 3 ] && grep -q 'xvfb-run' "$d/log" && ok "no display: exit 3, says xvfb-run" || bad "no display: exit $rc: $(cat "$d/log")"
+[ $rc -eq 3 ] && grep -q 'xvfb-run' "$d/log" && ok "no display: exit 3, says xvfb-run" ||
+  bad "no display: exit $rc: $(cat "$d/log")"
 if ! command -v xvfb-run >/dev/null || ! "$py" -c 'import vtkmodules.vtkRenderingOpenGL2' 2>/dev/null; then
   echo "skip  rendering: no xvfb-run or no python3-vtk9 (Debian: xvfb, xauth, python3-vtk9)"
   [ $fail -eq 0 ] && exit 77 || exit 1
@@ -31,7 +33,8 @@ PY
 xvfb-run -a -s "-screen 0 1400x800x24" "$py" "$views" --mps "$d/run" --vof "$d/vof" --out "$d/rep/views" \
     --times 0.01,0.02 --size 640x400 --pmax 4000 >"$d/log" 2>&1; rc=$?
 [ $rc -eq 0 ] && ok "rendered under Xvfb" || { bad "paraview-views exit $rc: $(tail -5 "$d/log")"; exit 1; }
-"$py" - "$d/rep/views" <<'PY' && ok "PNGs of 640x400, coloured, MPS and VOF differ; views.json lists them" || bad "the pictures: see above"
+"$py" - "$d/rep/views" <<'PY' && ok "PNGs of 640x400, coloured, MPS and VOF differ; views.json lists them" ||
+  bad "the pictures: see above"
 import json, os, sys
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -50,7 +53,8 @@ assert colours > 20, f"MPS picture has {colours} colours"
 assert ((m[:, 0].astype(int) - m[:, 2].astype(int)) > 100).sum() > 50, "no warm colour in the MPS picture"
 assert (m != f).any(axis=1).sum() > 1000, "MPS and VOF pictures are the same"
 PY
-"$cmp" --mps "$d/run" --vof "$d/vof" --no-plots --out "$d/rep" >"$d/cmp.log" 2>&1 || bad "overmps-compare: $(tail -3 "$d/cmp.log")"
+"$cmp" --mps "$d/run" --vof "$d/vof" --no-plots --out "$d/rep" >"$d/cmp.log" 2>&1 ||
+  bad "overmps-compare: $(tail -3 "$d/cmp.log")"
 grep -q '^## ParaView views' "$d/rep/report.md" && grep -q '](views/mps-0.02.png)' "$d/rep/report.md" &&
   ok "report.md embeds the views" || bad "report.md has no views"
 n=$(grep -o 'data:image/png;base64' "$d/rep/report.html" | wc -l)

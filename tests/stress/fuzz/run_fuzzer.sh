@@ -25,7 +25,8 @@ if [ ! -x "$bin" ] || [ -n "$(find "${dirs[@]}" -newer "$bin" -print -quit)" ]; 
   echo "building $bin"
   flags=(-std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined "${incs[@]}")
   srcs=(mps/src/scene/*.cpp mps/src/core/*.cpp mps/src/geometry/ParticleGenerator.cpp
-        mps/src/level/Particles.cpp mps/src/output/Checkpoint.cpp mps/src/output/AtomicFile.cpp mps/src/operators/LevelConstants.cpp
+        mps/src/level/Particles.cpp mps/src/output/Checkpoint.cpp mps/src/output/AtomicFile.cpp
+        mps/src/operators/LevelConstants.cpp
         tests/stress/fuzz/scene_fuzzer.cpp)
   # One compiler per source, all at once: the build is most of this test's time.
   mkdir -p "$out/obj"
