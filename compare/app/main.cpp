@@ -54,9 +54,9 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
-    for (const auto& m : mps) opt.mps.push_back(parse_mps_spec(m));
+    for (const auto& m : mps) opt.mps.push_back(parseMpsSpec(m));
     for (std::size_t k = 0; k < vof.size(); ++k) {
-      const MpsRunSpec spec = parse_mps_spec(vof[k]);
+      const MpsRunSpec spec = parseMpsSpec(vof[k]);
       if (k == 0)
         opt.vof = spec.dir;
       else
@@ -71,14 +71,14 @@ int main(int argc, char** argv) {
     if (!surface_times.empty()) {
       opt.surface_times.clear();
       for (const auto& s : split(surface_times, ','))
-        if (!s.empty()) opt.surface_times.push_back(parse_number(s, "--surface-times", 0));
+        if (!s.empty()) opt.surface_times.push_back(parseNumber(s, "--surface-times", 0));
     }
     if (opt.mps.empty() && !opt.vof) {
       std::cerr << "overmps-compare: give at least one --mps run or a --vof case\n";
       return 2;
     }
     std::vector<Criterion> criteria;
-    if (!criteria_file.empty()) criteria = read_criteria(criteria_file);  // fail early
+    if (!criteria_file.empty()) criteria = readCriteria(criteria_file);  // fail early
 
     Comparison cmp(opt);
     cmp.load();
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     fs::create_directories(opt.out);
     if (opt.plots) cmp.plot();
     std::vector<CriterionResult> results;
-    if (!criteria_file.empty()) results = evaluate_criteria(criteria, cmp.metrics());
+    if (!criteria_file.empty()) results = evaluateCriteria(criteria, cmp.metrics());
     nlohmann::json metrics = cmp.metrics();
     // The ParaView pictures, when they were drawn (tools/paraview-views).
     const fs::path vdir = views.empty() ? opt.out / "views" : fs::path(views);
@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
       metrics["criteria"] = {{"file", criteria_file}, {"results", cj}};
     }
     std::ofstream(opt.out / "metrics.json") << metrics.dump(2) << "\n";
-    write_report(opt.out / "report.md", metrics, cmp.plots(), results, !criteria_file.empty());
-    write_html_report(opt.out / "report.md", opt.out / "report.html");
+    writeReport(opt.out / "report.md", metrics, cmp.plots(), results, !criteria_file.empty());
+    writeHtmlReport(opt.out / "report.md", opt.out / "report.html");
     std::cout << "overmps-compare: wrote " << (opt.out / "metrics.json").string() << ", "
               << (opt.out / "report.md").string() << " and report.html (self-contained)\n";
     int failed = 0;

@@ -22,46 +22,46 @@ using nlohmann::json;
 
 namespace {
 
-json opt_num(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(nullptr); }
+json optNum(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(nullptr); }
 json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-bool probe_name(const std::string& n, char c) {
+bool probeName(const std::string& n, char c) {
   return n.size() >= 2 && n[0] == c &&
          std::all_of(n.begin() + 1, n.end(), [](char d) { return std::isdigit(static_cast<unsigned char>(d)); });
 }
 
-json pressure_json(const TimeSeries& s, const MetricParams& mp) {
-  auto st = pressure_stats(s, mp);
-  return {{"peak", num(st.peak)}, {"peak_time", num(st.peak_time)}, {"onset_time", opt_num(st.onset_time)},
+json pressureJson(const TimeSeries& s, const MetricParams& mp) {
+  auto st = pressureStats(s, mp);
+  return {{"peak", num(st.peak)}, {"peak_time", num(st.peak_time)}, {"onset_time", optNum(st.onset_time)},
           {"peak_box", num(st.peak_box)}, {"peak_box_time", num(st.peak_box_time)},
-          {"raw_over_box", opt_num(st.raw_over_box)},
-          {"t_begin", num(s.t_begin())}, {"t_end", num(s.t_end())}};
+          {"raw_over_box", optNum(st.raw_over_box)},
+          {"t_begin", num(s.tBegin())}, {"t_end", num(s.tEnd())}};
 }
-json pressure_cmp_json(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
-  auto c = compare_pressure(s, r, mp);
+json pressureCmpJson(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
+  auto c = comparePressure(s, r, mp);
   return {{"peak_rel_error", num(c.peak_rel_error)}, {"peak_ratio", num(c.peak_ratio)},
-          {"peak_time_error", num(c.peak_time_error)}, {"onset_time_error", opt_num(c.onset_time_error)},
+          {"peak_time_error", num(c.peak_time_error)}, {"onset_time_error", optNum(c.onset_time_error)},
           {"peak_box_rel_error", num(c.peak_box_rel_error)}, {"peak_box_ratio", num(c.peak_box_ratio)},
-          {"window_rms_error", opt_num(c.window_rms_error)}, {"window_mae", opt_num(c.window_mae)},
-          {"window_begin", opt_num(c.window_begin)}, {"window_end", opt_num(c.window_end)},
+          {"window_rms_error", optNum(c.window_rms_error)}, {"window_mae", optNum(c.window_mae)},
+          {"window_begin", optNum(c.window_begin)}, {"window_end", optNum(c.window_end)},
           {"window_samples", c.window_samples}};
 }
-json height_json(const TimeSeries& s, const MetricParams& mp) {
-  auto st = height_stats(s, mp);
+json heightJson(const TimeSeries& s, const MetricParams& mp) {
+  auto st = heightStats(s, mp);
   return {{"initial", num(st.initial)}, {"max", num(st.max)}, {"max_time", num(st.max_time)},
-          {"arrival_time", opt_num(st.arrival_time)}, {"t_begin", num(s.t_begin())}, {"t_end", num(s.t_end())}};
+          {"arrival_time", optNum(st.arrival_time)}, {"t_begin", num(s.tBegin())}, {"t_end", num(s.tEnd())}};
 }
-json height_cmp_json(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
-  auto c = compare_height(s, r, mp);
-  return {{"nmae", opt_num(c.nmae)}, {"arrival_time_error", opt_num(c.arrival_time_error)},
+json heightCmpJson(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
+  auto c = compareHeight(s, r, mp);
+  return {{"nmae", optNum(c.nmae)}, {"arrival_time_error", optNum(c.arrival_time_error)},
           {"max_rel_error", num(c.max_rel_error)}, {"max_time_error", num(c.max_time_error)},
           {"t_begin", num(c.t_begin)}, {"t_end", num(c.t_end)}, {"samples", c.samples}};
 }
-json dist_json(const DistanceStats& d) {
+json distJson(const DistanceStats& d) {
   if (d.count == 0) return {{"count", 0}, {"mean", nullptr}, {"p95", nullptr}, {"max", nullptr}};
   return {{"count", d.count}, {"mean", d.mean}, {"p95", d.p95}, {"max", d.max}};
 }
-json volume_json(const json& j) {
+json volumeJson(const json& j) {
   if (!j.is_object() || !j.contains("initial") || !j.contains("final") || !j["initial"].is_number() ||
       !j["final"].is_number())
     return nullptr;
@@ -70,20 +70,20 @@ json volume_json(const json& j) {
 }
 
 /// Probe signals of one source compared to the references that have the same probe.
-json probe_block(const std::map<std::string, TimeSeries>& sig,
+json probeBlock(const std::map<std::string, TimeSeries>& sig,
                  const std::map<std::string, TimeSeries>* exp,
                  const std::map<std::string, TimeSeries>* vof, const MetricParams& mp) {
   json out = json::object();
   for (const auto& [name, s] : sig) {
     if (s.empty()) continue;
-    bool p = is_pressure_probe(name), h = is_height_probe(name);
+    bool p = isPressureProbe(name), h = isHeightProbe(name);
     if (!p && !h) continue;
-    json j = p ? pressure_json(s, mp) : height_json(s, mp);
+    json j = p ? pressureJson(s, mp) : heightJson(s, mp);
     auto ref = [&](const std::map<std::string, TimeSeries>* m, const char* key) {
       if (!m) return;
       auto it = m->find(name);
       if (it == m->end() || it->second.empty()) return;
-      j[key] = p ? pressure_cmp_json(s, it->second, mp) : height_cmp_json(s, it->second, mp);
+      j[key] = p ? pressureCmpJson(s, it->second, mp) : heightCmpJson(s, it->second, mp);
     };
     ref(exp, "vs_exp");
     ref(vof, "vs_vof");
@@ -92,30 +92,30 @@ json probe_block(const std::map<std::string, TimeSeries>& sig,
   return out;
 }
 
-DepthGrid grid_for(const RunInfo& info, double cell) {
+DepthGrid gridFor(const RunInfo& info, double cell) {
   DepthGrid g;
   g.cell = cell;
   const auto& j = info.raw;
   if (j.contains("scene") && j["scene"].is_object() && j["scene"].contains("geometry") &&
       j["scene"]["geometry"].is_object() && j["scene"]["geometry"].contains("tank"))
-    if (auto b = box_from_json(j["scene"]["geometry"]["tank"])) {
+    if (auto b = boxFromJson(j["scene"]["geometry"]["tank"])) {
       g.x0 = b->min[0]; g.y0 = b->min[1]; g.x1 = b->max[0]; g.y1 = b->max[1];
     }
   return g;
 }
 
 /// A VOF case's block of metrics.json: its probes against the experiment, its run figures.
-json vof_json(const VofCase& c, const std::map<std::string, TimeSeries>* exp, const MetricParams& mp) {
+json vofJson(const VofCase& c, const std::map<std::string, TimeSeries>* exp, const MetricParams& mp) {
   std::map<std::string, TimeSeries> sig = c.pressure;
   for (const auto& [k, v] : c.height) sig[k] = v;
-  json v = probe_block(sig, exp, nullptr, mp);
+  json v = probeBlock(sig, exp, nullptr, mp);
   v["dir"] = c.dir.string();
-  v["wall_time_s"] = opt_num(c.wall_time_s);
-  v["execution_time_s"] = opt_num(c.execution_time_s);
-  v["end_time"] = opt_num(c.end_time);
+  v["wall_time_s"] = optNum(c.wall_time_s);
+  v["execution_time_s"] = optNum(c.execution_time_s);
+  v["end_time"] = optNum(c.end_time);
   v["steps"] = c.steps ? json(*c.steps) : json(nullptr);
   v["cells"] = c.cells ? json(*c.cells) : json(nullptr);
-  v["ppe_iterations"] = {{"mean", opt_num(c.p_rgh_iterations_mean)},
+  v["ppe_iterations"] = {{"mean", optNum(c.p_rgh_iterations_mean)},
                          {"max", c.p_rgh_iterations_max ? json(*c.p_rgh_iterations_max) : json(nullptr)},
                          {"what", "iterations of the first p_rgh solve of each time step (solverInfo)"}};
   if (c.water_volume && !c.water_volume->empty()) {
@@ -131,16 +131,16 @@ json vof_json(const VofCase& c, const std::map<std::string, TimeSeries>* exp, co
 
 }  // namespace
 
-bool is_pressure_probe(const std::string& n) { return probe_name(n, 'P'); }
-bool is_height_probe(const std::string& n) { return probe_name(n, 'H'); }
+bool isPressureProbe(const std::string& n) { return probeName(n, 'P'); }
+bool isHeightProbe(const std::string& n) { return probeName(n, 'H'); }
 
-std::string time_key(double t) {
+std::string timeKey(double t) {
   char b[64];
   std::snprintf(b, sizeof b, "%g", t);
   return b;
 }
 
-MpsRunSpec parse_mps_spec(const std::string& arg) {
+MpsRunSpec parseMpsSpec(const std::string& arg) {
   auto pos = arg.rfind(':');
   if (pos != std::string::npos && pos > 0 && arg.find('/', pos) == std::string::npos)
     return {arg.substr(0, pos), arg.substr(pos + 1)};
@@ -155,10 +155,10 @@ void Comparison::load() {
     if (!fs::is_directory(spec.dir)) throw InputError(spec.dir, "MPS run directory not found");
     MpsRun r;
     r.dir = spec.dir;
-    r.info = read_run_info(spec.dir / "run.json");
-    r.probes = read_probes_csv(spec.dir / "probes.csv");
+    r.info = readRunInfo(spec.dir / "run.json");
+    r.probes = readProbesCsv(spec.dir / "probes.csv");
     if (fs::is_regular_file(spec.dir / "particles.pvd"))
-      r.frames = read_pvd(spec.dir / "particles.pvd");
+      r.frames = readPvd(spec.dir / "particles.pvd");
     else
       r.missing.push_back("particles.pvd");
     r.label = spec.label;
@@ -170,18 +170,18 @@ void Comparison::load() {
     labels.insert(r.label);
     runs_.push_back(std::move(r));
   }
-  if (opt_.vof) vof_ = read_vof_case(*opt_.vof);
+  if (opt_.vof) vof_ = readVofCase(*opt_.vof);
   for (const auto& spec : opt_.more_vof) {
     std::string label = spec.label.empty() ? "VOF-" + fs::absolute(spec.dir).lexically_normal().filename().string()
                                            : spec.label;
     std::string base = label;
     for (int k = 2; vof_more_.count(label) || label == "VOF"; ++k) label = base + "-" + std::to_string(k);
-    vof_more_.emplace(label, read_vof_case(spec.dir));
+    vof_more_.emplace(label, readVofCase(spec.dir));
   }
   if (opt_.exp) {
     if (fs::is_regular_file(*opt_.exp)) {
-      exp_ = read_experiment(*opt_.exp);
-      exp_sha256_ = sha256_file(*opt_.exp);
+      exp_ = readExperiment(*opt_.exp);
+      exp_sha256_ = sha256File(*opt_.exp);
       if (exp_sha256_ != kExperimentSha256)
         spdlog::warn("experiment file {}: sha256 {} differs from the SPHERIC Test 2 series this tool was validated "
                      "with ({}); it is compared all the same",
@@ -227,29 +227,29 @@ const json& Comparison::compute() {
   if (exp) {
     json e = json::object();
     for (const auto& [name, s] : *exp)
-      e[name] = is_pressure_probe(name) ? pressure_json(s, mp) : height_json(s, mp);
+      e[name] = isPressureProbe(name) ? pressureJson(s, mp) : heightJson(s, mp);
     m["experiment"] = e;
   }
-  if (vof_) m["vof"] = vof_json(*vof_, exp, mp);
+  if (vof_) m["vof"] = vofJson(*vof_, exp, mp);
   // Further VOF cases (other cell sizes): against the experiment, in the run-time table.
-  for (const auto& [label, c] : vof_more_) m["vof_runs"][label] = vof_json(c, exp, mp);
+  for (const auto& [label, c] : vof_more_) m["vof_runs"][label] = vofJson(c, exp, mp);
   m["runs"] = json::object();
   for (auto& r : runs_) {
-    json j = probe_block(r.probes, exp, vofp, mp);
+    json j = probeBlock(r.probes, exp, vofp, mp);
     const auto& raw = r.info.raw;
     j["dir"] = r.dir.string();
     j["status"] = r.info.status;
-    j["end_time"] = opt_num(r.info.end_time);
+    j["end_time"] = optNum(r.info.end_time);
     j["steps"] = r.info.steps ? json(*r.info.steps) : json(nullptr);
-    j["wall_time_s"] = opt_num(r.info.wall_time_s);
-    j["spacing"] = opt_num(r.info.spacing);
-    j["overlap_spacing"] = opt_num(r.info.overlap_spacing);
+    j["wall_time_s"] = optNum(r.info.wall_time_s);
+    j["spacing"] = optNum(r.info.spacing);
+    j["overlap_spacing"] = optNum(r.info.overlap_spacing);
     j["particles"] = raw.contains("particles") ? raw["particles"] : json(nullptr);
     j["ppe_iterations"] = raw.contains("ppe_iterations") ? raw["ppe_iterations"] : json(nullptr);
-    j["fluid_volume"] = raw.contains("fluid_volume") ? volume_json(raw["fluid_volume"]) : json(nullptr);
+    j["fluid_volume"] = raw.contains("fluid_volume") ? volumeJson(raw["fluid_volume"]) : json(nullptr);
     j["provenance"] = raw.contains("provenance") ? raw["provenance"] : json(nullptr);
     json surf = json::object();
-    surface_metrics(r, surf);
+    surfaceMetrics(r, surf);
     j["surface"] = surf;
     m["runs"][r.label] = j;
   }
@@ -257,38 +257,38 @@ const json& Comparison::compute() {
   return metrics_;
 }
 
-void Comparison::surface_metrics(MpsRun& run, json& out) {
+void Comparison::surfaceMetrics(MpsRun& run, json& out) {
   for (double t : opt_.surface_times) {
     json j;
     j["requested_time"] = t;
     if (run.frames.empty()) {
       j["note"] = "no particles.pvd";
-      out[time_key(t)] = j;
+      out[timeKey(t)] = j;
       continue;
     }
-    const auto& fr = nearest_frame(run.frames, t);
+    const auto& fr = nearestFrame(run.frames, t);
     j["frame_time"] = fr.time;
     j["frame_file"] = fs::relative(fr.file, run.dir).string();
     // A run that wrote fluid only (scene output.vtk_types) may have left out the type array.
     const json& types = run.info.raw.contains("scene") ? run.info.raw["scene"].value("output", json::object()).value("vtk_types", json()) : json();
-    ParticleFrame f = read_vtu(fr.file, types == json::array({"fluid"}));
+    ParticleFrame f = readVtu(fr.file, types == json::array({"fluid"}));
     const Box* ov = run.info.overlap_region ? &*run.info.overlap_region : nullptr;
-    auto mask = composite_fluid_mask(f, ov);
+    auto mask = compositeFluidMask(f, ov);
     std::size_t nfs = 0;
     for (std::size_t i = 0; i < f.size(); ++i) nfs += mask[i] && f.free_surface[i] == 1;
     j["free_surface_particles"] = nfs;
 
-    const std::pair<double, fs::path>* vs = vof_ ? nearest_surface(*vof_, t) : nullptr;
+    const std::pair<double, fs::path>* vs = vof_ ? nearestSurface(*vof_, t) : nullptr;
     if (!vs) {
       j["note"] = vof_ ? "no VOF isosurface" : "no VOF case";
-      out[time_key(t)] = j;
+      out[timeKey(t)] = j;
       continue;
     }
     j["vof_time"] = vs->first;
     j["vof_file"] = vs->second.string();
     auto& c = surf_cache_[vs->second.string()];
     if (!c.pd) {
-      c.pd = read_surface(vs->second);
+      c.pd = readSurface(vs->second);
       c.dist = std::make_shared<SurfaceDistance>(c.pd);
     }
     std::vector<double> whole, inside;
@@ -299,11 +299,11 @@ void Comparison::surface_metrics(MpsRun& run, json& out) {
       if (mask[i]) whole.push_back(c.dist->distance(f.position[i]));
       if (in_ov && (!any_fine || f.level[i] == 1)) inside.push_back(mask[i] ? whole.back() : c.dist->distance(f.position[i]));
     }
-    j["whole"] = dist_json(distance_stats(whole));
-    if (ov) j["overlap"] = dist_json(distance_stats(inside));
+    j["whole"] = distJson(distanceStats(whole));
+    if (ov) j["overlap"] = distJson(distanceStats(inside));
 
     // depth maps
-    DepthGrid g = grid_for(run.info, opt_.depth_cell);
+    DepthGrid g = gridFor(run.info, opt_.depth_cell);
     if (!run.info.spacing) {
       j["depth"] = {{"note", "scene.resolution.spacing missing in run.json"}};
     } else {
@@ -315,15 +315,15 @@ void Comparison::surface_metrics(MpsRun& run, json& out) {
           pos.push_back(f.position[i]);
           spc.push_back(f.level[i] == 1 ? sf : sc);
         }
-      DepthSet d{time_key(t), run.label, depth_from_particles(g, pos, spc),
-                 depth_from_surface(g, c.pd, run.info.obstacles), {}};
+      DepthSet d{timeKey(t), run.label, depthFromParticles(g, pos, spc),
+                 depthFromSurface(g, c.pd, run.info.obstacles), {}};
       d.diff = difference(d.mps, d.vof);
-      auto ds = diff_stats(d.diff);
+      auto ds = diffStats(d.diff);
       j["depth"] = {{"cell", g.cell}, {"mean_abs_diff", ds.mean_abs}, {"max_abs_diff", ds.max_abs},
                     {"cells", ds.cells}, {"mps_volume", volume(d.mps)}, {"vof_volume", volume(d.vof)}};
       depth_.push_back(std::move(d));
     }
-    out[time_key(t)] = j;
+    out[timeKey(t)] = j;
   }
 }
 
@@ -333,7 +333,7 @@ void Comparison::plot() {
     std::vector<std::pair<std::string, const TimeSeries*>> s;
     if (exp_ && exp_->count(name)) s.emplace_back("experiment", &exp_->at(name));
     if (vof_) {
-      auto& src = is_pressure_probe(name) ? vof_->pressure : vof_->height;
+      auto& src = isPressureProbe(name) ? vof_->pressure : vof_->height;
       if (src.count(name)) s.emplace_back("VOF", &src.at(name));
     }
     for (const auto& r : runs_)
@@ -350,31 +350,31 @@ void Comparison::plot() {
   if (exp_) for (const auto& [n, s] : *exp_) names.insert(n);
   double tmax = 0;
   for (const auto& r : runs_)
-    for (const auto& [n, s] : r.probes) if (!s.empty()) tmax = std::max(tmax, s.t_end());
-  if (tmax <= 0 && vof_) for (const auto& [n, s] : vof_->pressure) if (!s.empty()) tmax = std::max(tmax, s.t_end());
+    for (const auto& [n, s] : r.probes) if (!s.empty()) tmax = std::max(tmax, s.tEnd());
+  if (tmax <= 0 && vof_) for (const auto& [n, s] : vof_->pressure) if (!s.empty()) tmax = std::max(tmax, s.tEnd());
   if (tmax <= 0) tmax = 8;
   for (const std::string name : {"P1", "H2"}) {
     auto s = collect(name);
     bool p = name[0] == 'P';
     plots_.push_back({p ? "pressure" : "height", name + " time history",
-                      "plots/" + gp.time_history(name, name + (p ? " pressure" : " water height"),
+                      "plots/" + gp.timeHistory(name, name + (p ? " pressure" : " water height"),
                                                  p ? "p [Pa]" : "h [m]", s, std::make_pair(0.0, tmax))});
     if (p)
       plots_.push_back({"pressure", "P1 impact (0.3-0.7 s)",
-                        "plots/" + gp.time_history("P1_impact", "P1 impact", "p [Pa]", s, std::make_pair(0.3, 0.7))});
+                        "plots/" + gp.timeHistory("P1_impact", "P1 impact", "p [Pa]", s, std::make_pair(0.3, 0.7))});
   }
   for (const auto& n : names) {
-    if (n == "P1" || n == "H2" || (!is_pressure_probe(n) && !is_height_probe(n))) continue;
-    bool p = is_pressure_probe(n);
+    if (n == "P1" || n == "H2" || (!isPressureProbe(n) && !isHeightProbe(n))) continue;
+    bool p = isPressureProbe(n);
     plots_.push_back({p ? "pressure" : "height", n + " time history",
-                      "plots/" + gp.time_history(n, n + (p ? " pressure" : " water height"), p ? "p [Pa]" : "h [m]",
+                      "plots/" + gp.timeHistory(n, n + (p ? " pressure" : " water height"), p ? "p [Pa]" : "h [m]",
                                                  collect(n), std::make_pair(0.0, tmax))});
   }
   for (const auto& d : depth_) {
     std::string base = "depth_" + GnuplotPlotter::safe(d.label) + "_t" + d.key;
-    plots_.push_back({"depth", d.label + " depth t=" + d.key, "plots/" + gp.depth_map(base + "_mps", d.label + ": MPS depth h(x,y), t = " + d.key + " s", d.mps, false)});
-    plots_.push_back({"depth", "VOF depth t=" + d.key, "plots/" + gp.depth_map(base + "_vof", "VOF depth h(x,y), t = " + d.key + " s", d.vof, false)});
-    plots_.push_back({"depth", d.label + " - VOF t=" + d.key, "plots/" + gp.depth_map(base + "_diff", d.label + " - VOF depth difference, t = " + d.key + " s", d.diff, true)});
+    plots_.push_back({"depth", d.label + " depth t=" + d.key, "plots/" + gp.depthMap(base + "_mps", d.label + ": MPS depth h(x,y), t = " + d.key + " s", d.mps, false)});
+    plots_.push_back({"depth", "VOF depth t=" + d.key, "plots/" + gp.depthMap(base + "_vof", "VOF depth h(x,y), t = " + d.key + " s", d.vof, false)});
+    plots_.push_back({"depth", d.label + " - VOF t=" + d.key, "plots/" + gp.depthMap(base + "_diff", d.label + " - VOF depth difference, t = " + d.key + " s", d.diff, true)});
   }
   auto pts = [&](const char* probe, const char* metric) {
     std::vector<GnuplotPlotter::Point> v;

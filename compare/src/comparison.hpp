@@ -27,7 +27,7 @@ struct MpsRunSpec {
 };
 
 /// Parses `DIR[:LABEL]` (split at the last ':' when what follows holds no '/'); --mps and --vof.
-MpsRunSpec parse_mps_spec(const std::string& arg);
+MpsRunSpec parseMpsSpec(const std::string& arg);
 
 struct CompareOptions {
   std::vector<MpsRunSpec> mps;
@@ -78,7 +78,7 @@ class Comparison {
   const std::optional<std::map<std::string, TimeSeries>>& experiment() const { return exp_; }
 
  private:
-  void surface_metrics(MpsRun& run, nlohmann::json& out);
+  void surfaceMetrics(MpsRun& run, nlohmann::json& out);
   CompareOptions opt_;
   std::vector<MpsRun> runs_;
   std::optional<VofCase> vof_;
@@ -100,10 +100,10 @@ class Comparison {
 };
 
 /// Names of pressure (P<digits>) and height (H<digits>) probes.
-bool is_pressure_probe(const std::string& name);
-bool is_height_probe(const std::string& name);
+bool isPressureProbe(const std::string& name);
+bool isHeightProbe(const std::string& name);
 
 /// Key of a surface time in metrics.json ("0.56").
-std::string time_key(double t);
+std::string timeKey(double t);
 
 }  // namespace overmps::compare

@@ -18,7 +18,7 @@ std::string fmt(double v) {
 }
 }  // namespace
 
-std::vector<Criterion> read_criteria(const std::filesystem::path& file) {
+std::vector<Criterion> readCriteria(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file, "criteria file not found");
   YAML::Node root;
   try {
@@ -57,11 +57,11 @@ std::vector<Criterion> read_criteria(const std::filesystem::path& file) {
   return out;
 }
 
-std::vector<CriterionResult> evaluate_criteria(const std::vector<Criterion>& criteria,
+std::vector<CriterionResult> evaluateCriteria(const std::vector<Criterion>& criteria,
                                                const nlohmann::json& metrics) {
   std::vector<CriterionResult> out;
   for (const auto& c : criteria) {
-    auto matches = resolve_path(metrics, c.path);
+    auto matches = resolvePath(metrics, c.path);
     if (matches.empty()) {
       out.push_back({c.path, false, std::nullopt, "no such metric in metrics.json"});
       continue;

@@ -22,7 +22,7 @@ struct Criterion {
 
 /// Throws InputError(file, line, "key ...") when the file is missing, is not valid YAML, is
 /// not a map, or an entry is not a map of `min`/`max` numbers with at least one of them.
-std::vector<Criterion> read_criteria(const std::filesystem::path& file);
+std::vector<Criterion> readCriteria(const std::filesystem::path& file);
 
 struct CriterionResult {
   std::string name;             ///< concrete metric path
@@ -33,7 +33,7 @@ struct CriterionResult {
 
 /// One result per concrete metric named (a `*` expands); one failing result for a criterion
 /// that names nothing.
-std::vector<CriterionResult> evaluate_criteria(const std::vector<Criterion>& criteria,
+std::vector<CriterionResult> evaluateCriteria(const std::vector<Criterion>& criteria,
                                                const nlohmann::json& metrics);
 
 }  // namespace overmps::compare

@@ -12,7 +12,7 @@ namespace overmps::compare {
 int DepthGrid::nx() const { return std::max(1, static_cast<int>(std::lround((x1 - x0) / cell))); }
 int DepthGrid::ny() const { return std::max(1, static_cast<int>(std::lround((y1 - y0) / cell))); }
 
-DepthMap depth_from_particles(const DepthGrid& g, const std::vector<Vec3>& pos,
+DepthMap depthFromParticles(const DepthGrid& g, const std::vector<Vec3>& pos,
                               const std::vector<double>& spacing) {
   const int nx = g.nx(), ny = g.ny();
   DepthMap m{g, std::vector<double>(static_cast<std::size_t>(nx * ny), 0.0)};
@@ -43,7 +43,7 @@ DepthMap depth_from_particles(const DepthGrid& g, const std::vector<Vec3>& pos,
   return m;
 }
 
-DepthMap depth_from_surface(const DepthGrid& g, vtkPolyData* surface,
+DepthMap depthFromSurface(const DepthGrid& g, vtkPolyData* surface,
                             const std::vector<Box>& obstacles, int sub) {
   const int nx = g.nx(), ny = g.ny();
   // The sample lines: sub x sub per cell, at sub-cell centres, nudged off the lattice.
@@ -85,7 +85,7 @@ DepthMap depth_from_surface(const DepthGrid& g, vtkPolyData* surface,
       z.erase(std::unique(z.begin(), z.end(), [](double u, double v) { return std::abs(u - v) < 1e-9; }), z.end());
       double floor = 0;
       for (const auto& o : obstacles)
-        if (o.contains_xy(lxs[a], lys[b])) floor = std::max(floor, o.max[2]);
+        if (o.containsXy(lxs[a], lys[b])) floor = std::max(floor, o.max[2]);
       double wet = 0;
       long mcount = static_cast<long>(z.size());
       for (long k = mcount - 1; k >= 1; k -= 2) wet += std::max(0.0, z[k] - std::max(floor, z[k - 1]));
@@ -101,7 +101,7 @@ DepthMap difference(const DepthMap& a, const DepthMap& b) {
   return d;
 }
 
-DepthDiffStats diff_stats(const DepthMap& d) {
+DepthDiffStats diffStats(const DepthMap& d) {
   DepthDiffStats s;
   double sum = 0;
   for (double v : d.h) {

@@ -35,7 +35,7 @@ struct DepthMap {
 /// in proportion to the overlap area: h(cell) = sum_p s_p^3 * A(footprint_p and cell) / s_p^2
 /// / area(cell). (Area weighting avoids the aliasing of plain counting when the cell is close
 /// to the spacing.) Footprint parts outside the grid are dropped.
-DepthMap depth_from_particles(const DepthGrid& g, const std::vector<Vec3>& pos,
+DepthMap depthFromParticles(const DepthGrid& g, const std::vector<Vec3>& pos,
                               const std::vector<double>& spacing);
 
 /// Isosurface depth: per cell, `sub` x `sub` vertical lines; along each, the crossings z_1 <
@@ -43,7 +43,7 @@ DepthMap depth_from_particles(const DepthGrid& g, const std::vector<Vec3>& pos,
 /// (above every crossing) being dry: wet = [z_{m-1}, z_m], [z_{m-3}, z_{m-2}], ... and, when m
 /// is odd, [floor, z_1]. floor = 0, or the top of an obstacle whose x-y footprint holds the
 /// line; wet parts below the floor are cut. h(cell) = mean over the lines of the wet length.
-DepthMap depth_from_surface(const DepthGrid& g, vtkPolyData* surface,
+DepthMap depthFromSurface(const DepthGrid& g, vtkPolyData* surface,
                             const std::vector<Box>& obstacles, int sub = 4);
 
 /// a - b cell by cell (NaN where either is NaN); grids must be equal.
@@ -54,7 +54,7 @@ struct DepthDiffStats {
   double mean_abs = 0, max_abs = 0;
   std::size_t cells = 0;
 };
-DepthDiffStats diff_stats(const DepthMap& d);
+DepthDiffStats diffStats(const DepthMap& d);
 
 /// Water volume of a depth map: sum h * area over finite cells.
 double volume(const DepthMap& m);

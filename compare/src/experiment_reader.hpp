@@ -22,6 +22,6 @@ inline constexpr const char* kExperimentSha256 = "427f4f3952b0dfccbf8c2687148fdc
 
 /// Probe name (P1..P8, H1..H4, true positions) -> series. Blank lines are skipped; a row of
 /// another length or a non-number throws InputError naming the line.
-std::map<std::string, TimeSeries> read_experiment(const std::filesystem::path& file);
+std::map<std::string, TimeSeries> readExperiment(const std::filesystem::path& file);
 
 }  // namespace overmps::compare

@@ -10,8 +10,8 @@
 
 namespace overmps::compare {
 
-FoamTable read_foam_table(const std::filesystem::path& file) {
-  auto lines = read_lines(file);
+FoamTable readFoamTable(const std::filesystem::path& file) {
+  auto lines = readLines(file);
   FoamTable t;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::string l = trim(lines[i]);
@@ -24,7 +24,7 @@ FoamTable read_foam_table(const std::filesystem::path& file) {
       if (c == '(' || c == ')') c = ' ';
     long ln = static_cast<long>(i + 1);
     std::vector<double> row;
-    for (const auto& f : split_ws(l)) row.push_back(parse_number(f, file, ln));
+    for (const auto& f : splitWs(l)) row.push_back(parseNumber(f, file, ln));
     if (!t.rows.empty() && row.size() != t.rows.front().size())
       throw InputError(file, "expected " + std::to_string(t.rows.front().size()) +
                                  " columns, found " + std::to_string(row.size()), ln);
@@ -33,7 +33,7 @@ FoamTable read_foam_table(const std::filesystem::path& file) {
   return t;
 }
 
-std::vector<std::pair<double, std::filesystem::path>> time_directories(
+std::vector<std::pair<double, std::filesystem::path>> timeDirectories(
     const std::filesystem::path& dir) {
   std::vector<std::pair<double, std::filesystem::path>> out;
   std::error_code ec;
@@ -50,13 +50,13 @@ std::vector<std::pair<double, std::filesystem::path>> time_directories(
   return out;
 }
 
-FoamTable read_merged_foam_table(const std::filesystem::path& dir, const std::string& file_name,
+FoamTable readMergedFoamTable(const std::filesystem::path& dir, const std::string& file_name,
                                  std::vector<std::filesystem::path>* used) {
   std::vector<FoamTable> parts;
-  for (const auto& [t0, d] : time_directories(dir)) {
+  for (const auto& [t0, d] : timeDirectories(dir)) {
     auto f = d / file_name;
     if (!std::filesystem::is_regular_file(f)) continue;
-    parts.push_back(read_foam_table(f));
+    parts.push_back(readFoamTable(f));
     if (used) used->push_back(f);
   }
   FoamTable out;
@@ -75,7 +75,7 @@ FoamTable read_merged_foam_table(const std::filesystem::path& dir, const std::st
   return out;
 }
 
-std::vector<Vec3> probe_locations(const FoamTable& t) {
+std::vector<Vec3> probeLocations(const FoamTable& t) {
   std::regex re(R"(^#\s*Probe\s+(\d+)\s*\(\s*(\S+)\s+(\S+)\s+(\S+)\s*\))");
   std::map<int, Vec3> m;
   for (const auto& c : t.comments) {

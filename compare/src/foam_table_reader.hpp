@@ -18,19 +18,19 @@ struct FoamTable {
 
 /// Reads one file. Throws InputError on a non-number or a row whose length differs from the
 /// first row's (naming the line).
-FoamTable read_foam_table(const std::filesystem::path& file);
+FoamTable readFoamTable(const std::filesystem::path& file);
 
 /// Sub-directories of `dir` whose names are numbers (start times), sorted by that number.
-std::vector<std::pair<double, std::filesystem::path>> time_directories(
+std::vector<std::pair<double, std::filesystem::path>> timeDirectories(
     const std::filesystem::path& dir);
 
 /// Merges `<dir>/<t0>/<file_name>` over every start-time directory t0 holding that file:
 /// rows of an earlier directory with time >= the first time of a later one are dropped.
 /// `used` (optional) receives the files read. An empty table if no directory has the file.
-FoamTable read_merged_foam_table(const std::filesystem::path& dir, const std::string& file_name,
+FoamTable readMergedFoamTable(const std::filesystem::path& dir, const std::string& file_name,
                                  std::vector<std::filesystem::path>* used = nullptr);
 
 /// Probe locations from the header lines `# Probe N (x y z)`, in the order of N.
-std::vector<Vec3> probe_locations(const FoamTable& t);
+std::vector<Vec3> probeLocations(const FoamTable& t);
 
 }  // namespace overmps::compare

@@ -20,7 +20,7 @@ std::string quote(const std::string& s) {
   }
   return o + "\"";
 }
-std::string shell_quote(const std::string& s) {
+std::string shellQuote(const std::string& s) {
   std::string o = "'";
   for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return o + "'";
@@ -50,7 +50,7 @@ std::string GnuplotPlotter::terminal() {
   return term == "pngcairo" ? "pngcairo size 1000,600 font 'Sans,10'" : "png size 1000,600";
 }
 
-std::string GnuplotPlotter::time_history(
+std::string GnuplotPlotter::timeHistory(
     const std::string& name, const std::string& title, const std::string& ylabel,
     const std::vector<std::pair<std::string, const TimeSeries*>>& series,
     std::optional<std::pair<double, double>> xrange) {
@@ -74,7 +74,7 @@ std::string GnuplotPlotter::time_history(
   return name + ".png";
 }
 
-std::string GnuplotPlotter::depth_map(const std::string& name, const std::string& title,
+std::string GnuplotPlotter::depthMap(const std::string& name, const std::string& title,
                                       const DepthMap& m, bool symmetric) {
   std::string dat = name + ".dat";
   std::ofstream d(dir_ / dat);
@@ -119,7 +119,7 @@ std::string GnuplotPlotter::scatter(const std::string& name, const std::string& 
   const std::string front = name + "-front.dat";
   std::ofstream fd(dir_ / front);
   fd << "# x y label: the Pareto front (no point is better in both)\n";
-  for (const auto& p : pareto_front(pts)) fd << p.x << " " << p.y << " " << quote(p.label) << "\n";
+  for (const auto& p : paretoFront(pts)) fd << p.x << " " << p.y << " " << quote(p.label) << "\n";
   if (pts.empty())
     gp << "set label 1 'no data' at graph 0.5,0.5 center\nplot NaN notitle\n";
   else
@@ -130,7 +130,7 @@ std::string GnuplotPlotter::scatter(const std::string& name, const std::string& 
   return name + ".png";
 }
 
-std::vector<GnuplotPlotter::Point> GnuplotPlotter::pareto_front(std::vector<Point> pts) {
+std::vector<GnuplotPlotter::Point> GnuplotPlotter::paretoFront(std::vector<Point> pts) {
   std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   std::vector<Point> front;
   double best = INFINITY;
@@ -147,8 +147,8 @@ bool GnuplotPlotter::render() {
   }
   bool ok = true;
   for (const auto& s : scripts_) {
-    std::string cmd = "cd " + shell_quote(dir_.string()) + " && gnuplot " + shell_quote(s) + " >" +
-                      shell_quote(s + ".log") + " 2>&1";
+    std::string cmd = "cd " + shellQuote(dir_.string()) + " && gnuplot " + shellQuote(s) + " >" +
+                      shellQuote(s + ".log") + " 2>&1";
     if (std::system(cmd.c_str()) != 0) {
       ok = false;
       errors_.push_back("gnuplot failed on " + (dir_ / s).string() + " (see " + s + ".log)");

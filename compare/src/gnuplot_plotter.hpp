@@ -17,13 +17,13 @@ class GnuplotPlotter {
   explicit GnuplotPlotter(std::filesystem::path dir);
 
   /// Several signals on one axis (one data file each). Returns the PNG file name.
-  std::string time_history(const std::string& name, const std::string& title,
+  std::string timeHistory(const std::string& name, const std::string& title,
                            const std::string& ylabel,
                            const std::vector<std::pair<std::string, const TimeSeries*>>& series,
                            std::optional<std::pair<double, double>> xrange = std::nullopt);
 
   /// A depth map (or difference) as an image; `symmetric` centres the colour range on 0.
-  std::string depth_map(const std::string& name, const std::string& title, const DepthMap& m,
+  std::string depthMap(const std::string& name, const std::string& title, const DepthMap& m,
                         bool symmetric);
 
   struct Point {
@@ -41,7 +41,7 @@ class GnuplotPlotter {
   const std::filesystem::path& dir() const { return dir_; }
 
   /// The points no other point beats in both x and y (smaller is better), by increasing x.
-  static std::vector<Point> pareto_front(std::vector<Point> pts);
+  static std::vector<Point> paretoFront(std::vector<Point> pts);
 
   /// A label made safe for file names.
   static std::string safe(const std::string& s);

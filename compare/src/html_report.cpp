@@ -22,14 +22,14 @@ std::string escape(const std::string& s) {
   return o;
 }
 
-std::string read_file(const std::filesystem::path& f, bool* ok) {
+std::string readFile(const std::filesystem::path& f, bool* ok) {
   std::ifstream in(f, std::ios::binary);
   *ok = bool(in);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 /// Inline markup of one line: `code`, **bold**, ![alt](img), [text](link); the rest escaped.
-std::string inline_html(const std::string& s, const std::filesystem::path& base) {
+std::string inlineHtml(const std::string& s, const std::filesystem::path& base) {
   std::string o;
   for (std::size_t i = 0; i < s.size();) {
     if (s[i] == '\\' && i + 1 < s.size() && s[i + 1] == '|') {
@@ -43,7 +43,7 @@ std::string inline_html(const std::string& s, const std::filesystem::path& base)
     } else if (s.compare(i, 2, "**") == 0) {
       const auto e = s.find("**", i + 2);
       if (e == std::string::npos) { o += escape(s.substr(i)); break; }
-      o += "<strong>" + inline_html(s.substr(i + 2, e - i - 2), base) + "</strong>";
+      o += "<strong>" + inlineHtml(s.substr(i + 2, e - i - 2), base) + "</strong>";
       i = e + 2;
     } else if ((s[i] == '!' && i + 1 < s.size() && s[i + 1] == '[') || s[i] == '[') {
       const bool img = s[i] == '!';
@@ -54,13 +54,13 @@ std::string inline_html(const std::string& s, const std::filesystem::path& base)
       const std::string target = s.substr(close + 2, end - close - 2);
       if (img) {
         bool ok = false;
-        const std::string bytes = read_file(base / target, &ok);
+        const std::string bytes = readFile(base / target, &ok);
         if (ok && !bytes.empty())
           o += "<img alt=\"" + escape(text) + "\" src=\"data:image/png;base64," + base64(bytes) + "\">";
         else
           o += "<span class=\"missing\">[" + escape(text) + ": " + escape(target) + " was not drawn]</span>";
       } else {
-        o += "<a href=\"" + escape(target) + "\">" + inline_html(text, base) + "</a>";
+        o += "<a href=\"" + escape(target) + "\">" + inlineHtml(text, base) + "</a>";
       }
       i = end + 1;
     } else {
@@ -114,7 +114,7 @@ std::string base64(const std::string& bytes) {
   return o;
 }
 
-std::string markdown_to_html(const std::string& md, const std::filesystem::path& base, const std::string& title) {
+std::string markdownToHtml(const std::string& md, const std::filesystem::path& base, const std::string& title) {
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(title)
     << "</title>\n<style>\n"
@@ -128,7 +128,7 @@ std::string markdown_to_html(const std::string& md, const std::filesystem::path&
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   std::string para;
   auto flush = [&] {
-    if (!para.empty()) o << "<p>" << inline_html(para, base) << "</p>\n";
+    if (!para.empty()) o << "<p>" << inlineHtml(para, base) << "</p>\n";
     para.clear();
   };
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -138,12 +138,12 @@ std::string markdown_to_html(const std::string& md, const std::filesystem::path&
     } else if (l[0] == '#') {
       flush();
       const auto level = l.find_first_not_of('#');
-      o << "<h" << level << ">" << inline_html(l.substr(l.find_first_not_of(' ', level)), base) << "</h" << level
+      o << "<h" << level << ">" << inlineHtml(l.substr(l.find_first_not_of(' ', level)), base) << "</h" << level
         << ">\n";
     } else if (l.rfind("- ", 0) == 0) {
       flush();
       o << "<ul>\n";
-      for (; i < lines.size() && lines[i].rfind("- ", 0) == 0; ++i) o << "<li>" << inline_html(lines[i].substr(2), base) << "</li>\n";
+      for (; i < lines.size() && lines[i].rfind("- ", 0) == 0; ++i) o << "<li>" << inlineHtml(lines[i].substr(2), base) << "</li>\n";
       --i;
       o << "</ul>\n";
     } else if (l[0] == '|') {
@@ -154,7 +154,7 @@ std::string markdown_to_html(const std::string& md, const std::filesystem::path&
         if (lines[i].rfind("|---", 0) == 0) continue;
         const char* tag = head ? "th" : "td";
         o << "<tr>";
-        for (const auto& c : cells(lines[i])) o << "<" << tag << ">" << inline_html(c, base) << "</" << tag << ">";
+        for (const auto& c : cells(lines[i])) o << "<" << tag << ">" << inlineHtml(c, base) << "</" << tag << ">";
         o << "</tr>\n";
         head = false;
       }
@@ -162,7 +162,7 @@ std::string markdown_to_html(const std::string& md, const std::filesystem::path&
       o << "</table>\n";
     } else if (l.rfind("![", 0) == 0) {
       flush();
-      o << inline_html(l, base) << "\n";
+      o << inlineHtml(l, base) << "\n";
     } else {
       para += (para.empty() ? "" : " ") + l;
     }
@@ -172,10 +172,10 @@ std::string markdown_to_html(const std::string& md, const std::filesystem::path&
   return o.str();
 }
 
-void write_html_report(const std::filesystem::path& md_file, const std::filesystem::path& html_file) {
+void writeHtmlReport(const std::filesystem::path& md_file, const std::filesystem::path& html_file) {
   bool ok = false;
-  const std::string md = read_file(md_file, &ok);
-  std::ofstream(html_file) << markdown_to_html(md, md_file.parent_path(), "overmps-compare report");
+  const std::string md = readFile(md_file, &ok);
+  std::ofstream(html_file) << markdownToHtml(md, md_file.parent_path(), "overmps-compare report");
 }
 
 }  // namespace overmps::compare

@@ -30,7 +30,7 @@ void walk(const nlohmann::json& node, const std::string& rest, const std::string
 }
 }  // namespace
 
-std::vector<PathMatch> resolve_path(const nlohmann::json& root, const std::string& path) {
+std::vector<PathMatch> resolvePath(const nlohmann::json& root, const std::string& path) {
   std::vector<PathMatch> out;
   if (path.empty()) return out;
   walk(root, path, "", out);

@@ -17,6 +17,6 @@ struct PathMatch {
 };
 
 /// All values the path names (empty if none exists).
-std::vector<PathMatch> resolve_path(const nlohmann::json& root, const std::string& path);
+std::vector<PathMatch> resolvePath(const nlohmann::json& root, const std::string& path);
 
 }  // namespace overmps::compare

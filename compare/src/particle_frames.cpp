@@ -25,8 +25,8 @@ std::string attribute(const std::string& element, const std::string& name) {
 }
 }  // namespace
 
-std::vector<PvdEntry> read_pvd(const std::filesystem::path& file) {
-  auto lines = read_lines(file);
+std::vector<PvdEntry> readPvd(const std::filesystem::path& file) {
+  auto lines = readLines(file);
   std::string text;
   std::vector<long> line_of_char;
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -43,7 +43,7 @@ std::vector<PvdEntry> read_pvd(const std::filesystem::path& file) {
     if (ts.empty() || f.empty())
       throw InputError(file, "<DataSet> without timestep or file attribute", line_of_char[pos]);
     PvdEntry e;
-    e.time = parse_number(ts, file, line_of_char[pos]);
+    e.time = parseNumber(ts, file, line_of_char[pos]);
     std::filesystem::path p(f);
     e.file = p.is_absolute() ? p : file.parent_path() / p;
     out.push_back(e);
@@ -53,14 +53,14 @@ std::vector<PvdEntry> read_pvd(const std::filesystem::path& file) {
   return out;
 }
 
-const PvdEntry& nearest_frame(const std::vector<PvdEntry>& entries, double time) {
+const PvdEntry& nearestFrame(const std::vector<PvdEntry>& entries, double time) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < entries.size(); ++i)
     if (std::abs(entries[i].time - time) < std::abs(entries[best].time - time)) best = i;
   return entries[best];
 }
 
-ParticleFrame read_vtu(const std::filesystem::path& file, bool fluid_only) {
+ParticleFrame readVtu(const std::filesystem::path& file, bool fluid_only) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file, "file not found");
   auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
   reader->SetFileName(file.c_str());
@@ -88,7 +88,7 @@ ParticleFrame read_vtu(const std::filesystem::path& file, bool fluid_only) {
   return f;
 }
 
-std::vector<bool> composite_fluid_mask(const ParticleFrame& f, const Box* overlap) {
+std::vector<bool> compositeFluidMask(const ParticleFrame& f, const Box* overlap) {
   std::vector<bool> m(f.size(), false);
   bool any_fine = std::any_of(f.level.begin(), f.level.end(), [](int l) { return l == 1; });
   for (std::size_t i = 0; i < f.size(); ++i) {

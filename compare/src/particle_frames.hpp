@@ -17,10 +17,10 @@ struct PvdEntry {
 
 /// Parses the <DataSet timestep="..." file="..."/> elements; sorted by time.
 /// Throws InputError on a missing file or a DataSet without timestep/file.
-std::vector<PvdEntry> read_pvd(const std::filesystem::path& file);
+std::vector<PvdEntry> readPvd(const std::filesystem::path& file);
 
 /// The entry whose time is nearest `time` (first one on ties); entries must not be empty.
-const PvdEntry& nearest_frame(const std::vector<PvdEntry>& entries, double time);
+const PvdEntry& nearestFrame(const std::vector<PvdEntry>& entries, double time);
 
 struct ParticleFrame {
   std::vector<Vec3> position;
@@ -33,11 +33,11 @@ struct ParticleFrame {
 /// Reads a .vtu frame. Throws InputError if the file is missing or unreadable or has no
 /// `type` array, unless `fluid_only`: the run wrote fluid particles only (its scene's
 /// output.vtk_types is [fluid]), so that a missing `type` means 0 (fluid) everywhere.
-ParticleFrame read_vtu(const std::filesystem::path& file, bool fluid_only = false);
+ParticleFrame readVtu(const std::filesystem::path& file, bool fluid_only = false);
 
 /// Which particles of a frame represent the fluid at the finest available level:
 /// fluid particles (type 0) of level 1 inside `overlap` and of level 0 outside it; with no
 /// overlap region (or no level-1 particle at all) every fluid particle.
-std::vector<bool> composite_fluid_mask(const ParticleFrame& f, const Box* overlap);
+std::vector<bool> compositeFluidMask(const ParticleFrame& f, const Box* overlap);
 
 }  // namespace overmps::compare

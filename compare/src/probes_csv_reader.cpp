@@ -5,8 +5,8 @@
 
 namespace overmps::compare {
 
-std::map<std::string, TimeSeries> read_probes_csv(const std::filesystem::path& file) {
-  auto lines = read_lines(file);
+std::map<std::string, TimeSeries> readProbesCsv(const std::filesystem::path& file) {
+  auto lines = readLines(file);
   std::size_t i = 0;
   while (i < lines.size() && trim(lines[i]).empty()) ++i;
   if (i == lines.size()) throw InputError(file, "empty file, expected a header `time,...`");
@@ -25,8 +25,8 @@ std::map<std::string, TimeSeries> read_probes_csv(const std::filesystem::path& f
     if (f.size() != header.size())
       throw InputError(file, "expected " + std::to_string(header.size()) + " fields, found " +
                                  std::to_string(f.size()), ln);
-    double t = parse_number(f[0], file, ln);
-    for (std::size_t c = 1; c < f.size(); ++c) cols[c - 1].push(t, parse_number(f[c], file, ln));
+    double t = parseNumber(f[0], file, ln);
+    for (std::size_t c = 1; c < f.size(); ++c) cols[c - 1].push(t, parseNumber(f[c], file, ln));
   }
   std::map<std::string, TimeSeries> out;
   for (std::size_t c = 1; c < header.size(); ++c) {

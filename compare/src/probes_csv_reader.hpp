@@ -12,6 +12,6 @@ namespace overmps::compare {
 /// Probe name -> series. Throws InputError naming file and line on a missing header, a first
 /// column not called `time`, a row with the wrong number of fields or a non-number.
 /// Rows are sorted by time; equal times keep the last row.
-std::map<std::string, TimeSeries> read_probes_csv(const std::filesystem::path& file);
+std::map<std::string, TimeSeries> readProbesCsv(const std::filesystem::path& file);
 
 }  // namespace overmps::compare

@@ -46,16 +46,16 @@ std::vector<Source> sources(const json& m, bool with_exp) {
   return s;
 }
 
-std::set<std::string> probe_names(const json& m, char c) {
+std::set<std::string> probeNames(const json& m, char c) {
   std::set<std::string> n;
   for (const auto& s : sources(m, true))
     for (auto it = s.j->begin(); it != s.j->end(); ++it)
-      if (is_pressure_probe(it.key()) && c == 'P') n.insert(it.key());
-      else if (is_height_probe(it.key()) && c == 'H') n.insert(it.key());
+      if (isPressureProbe(it.key()) && c == 'P') n.insert(it.key());
+      else if (isHeightProbe(it.key()) && c == 'H') n.insert(it.key());
   return n;
 }
 
-void pressure_table(std::ostream& o, const json& m, const std::string& p) {
+void pressureTable(std::ostream& o, const json& m, const std::string& p) {
   o << "\n### " << p << "\n\n| source | peak [Pa] | 1 ms peak [Pa] | raw / 1 ms | peak time [s] | onset (1 kPa) [s] | "
        "1 ms peak err vs exp | peak-time err vs exp [s] | window RMS vs exp | peak err vs VOF | peak-time err vs VOF [s] | "
        "window RMS vs VOF |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -71,7 +71,7 @@ void pressure_table(std::ostream& o, const json& m, const std::string& p) {
   }
 }
 
-void height_table(std::ostream& o, const json& m, const std::string& h) {
+void heightTable(std::ostream& o, const json& m, const std::string& h) {
   o << "\n### " << h << "\n\n| source | arrival [s] | max [m] | max time [s] | NMAE vs exp | arrival err vs exp [s] | "
        "NMAE vs VOF | arrival err vs VOF [s] |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : sources(m, true)) {
@@ -93,7 +93,7 @@ void images(std::ostream& o, const std::vector<PlotRef>& plots, const std::strin
 
 /// The ParaView pictures of tools/paraview-views: MPS fluid by pressure and the VOF alpha = 0.5
 /// surface, same camera, at each time.
-void views_section(std::ostream& o, const json& m) {
+void viewsSection(std::ostream& o, const json& m) {
   if (!m.contains("views")) return;
   const std::string dir = m["views"].value("dir", "views");
   o << "\n## ParaView views\n\nMPS fluid particles coloured by pressure and the VOF alpha = 0.5 isosurface, from the "
@@ -111,7 +111,7 @@ void views_section(std::ostream& o, const json& m) {
 
 /// What produced each input and this report: version, commit, build, compiler, host, date,
 /// command (run.json and metrics.json `provenance`; "–" for a run written before they had it).
-void provenance_table(std::ostream& o, const json& m) {
+void provenanceTable(std::ostream& o, const json& m) {
   o << "\n## Provenance\n\n| what | version | commit | build | compiler | host | date (UTC) | command |\n"
        "|---|---|---|---|---|---|---|---|\n";
   auto row = [&](const std::string& what, const json& p) {
@@ -131,7 +131,7 @@ void provenance_table(std::ostream& o, const json& m) {
 
 }  // namespace
 
-void write_report(const std::filesystem::path& file, const json& m, const std::vector<PlotRef>& plots,
+void writeReport(const std::filesystem::path& file, const json& m, const std::vector<PlotRef>& plots,
                   const std::vector<CriterionResult>& criteria, bool criteria_given) {
   std::ofstream o(file);
   o << "# overmps-compare report\n\nMARIN 3-D dam break with a box (SPHERIC Test 2, Kleefsman et al. 2005): "
@@ -187,7 +187,7 @@ void write_report(const std::filesystem::path& file, const json& m, const std::v
   auto section = [&](const char* title, char kind, const std::string& first, const std::string& what,
                      void (*table)(std::ostream&, const json&, const std::string&)) {
     o << "\n## " << title << "\n";
-    const auto names = probe_names(m, kind);
+    const auto names = probeNames(m, kind);
     if (names.count(first)) table(o, m, first);
     images(o, plots, what, first + " ");
     for (const auto& n : names)
@@ -196,8 +196,8 @@ void write_report(const std::filesystem::path& file, const json& m, const std::v
         images(o, plots, what, n + " ");
       }
   };
-  section("Pressure", 'P', "P1", "pressure", pressure_table);
-  section("Water height", 'H', "H2", "height", height_table);
+  section("Pressure", 'P', "P1", "pressure", pressureTable);
+  section("Water height", 'H', "H2", "height", heightTable);
 
   o << "\n## Free surface\n\nDistance from the MPS free-surface particles (fluid, `free_surface == 1`; fine level inside "
        "the overlap region) of the frame nearest each time to the VOF alpha = 0.5 isosurface; depth maps h(x, y) "
@@ -229,8 +229,8 @@ void write_report(const std::filesystem::path& file, const json& m, const std::v
       << " |\n";
   }
   images(o, plots, "runtime");
-  views_section(o, m);
-  provenance_table(o, m);
+  viewsSection(o, m);
+  provenanceTable(o, m);
   if (m.contains("plot_errors") && !m["plot_errors"].empty()) {
     o << "\n## Plot problems\n\n";
     for (const auto& x : m["plot_errors"]) o << "- " << x.get<std::string>() << "\n";

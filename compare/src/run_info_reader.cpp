@@ -9,7 +9,7 @@
 namespace overmps::compare {
 
 namespace {
-std::optional<double> number_at(const nlohmann::json& j, std::initializer_list<const char*> path) {
+std::optional<double> numberAt(const nlohmann::json& j, std::initializer_list<const char*> path) {
   const nlohmann::json* cur = &j;
   for (const char* k : path) {
     if (!cur->is_object() || !cur->contains(k)) return std::nullopt;
@@ -20,7 +20,7 @@ std::optional<double> number_at(const nlohmann::json& j, std::initializer_list<c
 }
 }  // namespace
 
-std::optional<Box> box_from_json(const nlohmann::json& j) {
+std::optional<Box> boxFromJson(const nlohmann::json& j) {
   if (!j.is_object() || !j.contains("min") || !j.contains("max")) return std::nullopt;
   const auto &a = j["min"], &b = j["max"];
   if (!a.is_array() || !b.is_array() || a.size() != 3 || b.size() != 3) return std::nullopt;
@@ -33,7 +33,7 @@ std::optional<Box> box_from_json(const nlohmann::json& j) {
   return box;
 }
 
-RunInfo read_run_info(const std::filesystem::path& file) {
+RunInfo readRunInfo(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file, "cannot open file");
   std::stringstream ss;
@@ -50,21 +50,21 @@ RunInfo read_run_info(const std::filesystem::path& file) {
   if (!r.raw.is_object()) throw InputError(file, "top level is not a JSON object");
   const auto& j = r.raw;
   if (j.contains("status") && j["status"].is_string()) r.status = j["status"].get<std::string>();
-  r.end_time = number_at(j, {"end_time"});
-  r.wall_time_s = number_at(j, {"wall_time_s"});
-  if (auto s = number_at(j, {"steps"})) r.steps = static_cast<long>(*s);
+  r.end_time = numberAt(j, {"end_time"});
+  r.wall_time_s = numberAt(j, {"wall_time_s"});
+  if (auto s = numberAt(j, {"steps"})) r.steps = static_cast<long>(*s);
   if (j.contains("scene") && j["scene"].is_object()) {
     const auto& sc = j["scene"];
     if (sc.contains("name") && sc["name"].is_string()) r.scene_name = sc["name"].get<std::string>();
-    r.spacing = number_at(sc, {"resolution", "spacing"});
+    r.spacing = numberAt(sc, {"resolution", "spacing"});
     if (sc.contains("overlap") && sc["overlap"].is_object()) {
-      r.overlap_spacing = number_at(sc, {"overlap", "spacing"});
-      if (sc["overlap"].contains("region")) r.overlap_region = box_from_json(sc["overlap"]["region"]);
+      r.overlap_spacing = numberAt(sc, {"overlap", "spacing"});
+      if (sc["overlap"].contains("region")) r.overlap_region = boxFromJson(sc["overlap"]["region"]);
     }
     if (sc.contains("geometry") && sc["geometry"].is_object() &&
         sc["geometry"].contains("obstacles") && sc["geometry"]["obstacles"].is_array())
       for (const auto& o : sc["geometry"]["obstacles"])
-        if (auto b = box_from_json(o)) r.obstacles.push_back(*b);
+        if (auto b = boxFromJson(o)) r.obstacles.push_back(*b);
   }
   return r;
 }

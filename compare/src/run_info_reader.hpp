@@ -27,9 +27,9 @@ struct RunInfo {
 
 /// Throws InputError on a missing file, malformed JSON (with the line of the error) or a
 /// top level that is not an object. Absent fields stay empty; they are not errors.
-RunInfo read_run_info(const std::filesystem::path& file);
+RunInfo readRunInfo(const std::filesystem::path& file);
 
 /// Reads {min: [x,y,z], max: [x,y,z]}; empty when the shape does not fit.
-std::optional<Box> box_from_json(const nlohmann::json& j);
+std::optional<Box> boxFromJson(const nlohmann::json& j);
 
 }  // namespace overmps::compare

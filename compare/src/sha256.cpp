@@ -44,7 +44,7 @@ void block(std::array<std::uint32_t, 8>& h, const unsigned char* p) {
 
 }  // namespace
 
-std::string sha256_hex(const std::string& data) {
+std::string sha256Hex(const std::string& data) {
   std::array<std::uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
                                     0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
   const std::size_t full = data.size() / 64 * 64;
@@ -65,11 +65,11 @@ std::string sha256_hex(const std::string& data) {
   return std::string(hex, 64);
 }
 
-std::string sha256_file(const std::filesystem::path& file) {
+std::string sha256File(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, "cannot read the file");
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return sha256_hex(data);
+  return sha256Hex(data);
 }
 
 }  // namespace overmps::compare

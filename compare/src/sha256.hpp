@@ -6,8 +6,8 @@
 namespace overmps::compare {
 
 /// Lower-case hex digest of `data`.
-std::string sha256_hex(const std::string& data);
+std::string sha256Hex(const std::string& data);
 /// Lower-case hex digest of the file's bytes; throws InputError when it cannot be read.
-std::string sha256_file(const std::filesystem::path& file);
+std::string sha256File(const std::filesystem::path& file);
 
 }  // namespace overmps::compare

@@ -35,8 +35,8 @@ struct PressureStats {
 
 /// The box mean of s over [t - w/2, t + w/2] (linear interpolation; NaN where the window
 /// leaves the signal's range).
-double box_mean(const TimeSeries& s, double t, double w);
-PressureStats pressure_stats(const TimeSeries& p, const MetricParams& mp = {});
+double boxMean(const TimeSeries& s, double t, double w);
+PressureStats pressureStats(const TimeSeries& p, const MetricParams& mp = {});
 
 /// A pressure signal s against a reference r (experiment or VOF).
 ///  peak_rel_error  = |peak_s - peak_r| / |peak_r|
@@ -57,7 +57,7 @@ struct PressureComparison {
   std::optional<double> window_begin, window_end;
   std::size_t window_samples = 0;
 };
-PressureComparison compare_pressure(const TimeSeries& s, const TimeSeries& r,
+PressureComparison comparePressure(const TimeSeries& s, const TimeSeries& r,
                                     const MetricParams& mp = {});
 
 /// Height signal on its own.
@@ -68,7 +68,7 @@ struct HeightStats {
   double initial = 0, max = 0, max_time = 0;
   std::optional<double> arrival_time;
 };
-HeightStats height_stats(const TimeSeries& h, const MetricParams& mp = {});
+HeightStats heightStats(const TimeSeries& h, const MetricParams& mp = {});
 
 /// A height signal s against a reference r, over the common range [max(t0), min(t1)] at 1 kHz:
 ///  nmae             = mean_k |s(t_k) - r(t_k)| / max_k r(t_k)   (normalised mean abs error)
@@ -82,7 +82,7 @@ struct HeightComparison {
   double t_begin = 0, t_end = 0;
   std::size_t samples = 0;
 };
-HeightComparison compare_height(const TimeSeries& s, const TimeSeries& r,
+HeightComparison compareHeight(const TimeSeries& s, const TimeSeries& r,
                                 const MetricParams& mp = {});
 
 /// The part of a series within [t0, t1] (raw samples).

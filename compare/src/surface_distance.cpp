@@ -13,7 +13,7 @@
 
 namespace overmps::compare {
 
-vtkSmartPointer<vtkPolyData> read_surface(const std::filesystem::path& file) {
+vtkSmartPointer<vtkPolyData> readSurface(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file, "file not found");
   vtkSmartPointer<vtkPolyData> pd;
   if (file.extension() == ".vtp") {
@@ -57,7 +57,7 @@ double SurfaceDistance::distance(const Vec3& p) const {
   return std::sqrt(d2);
 }
 
-DistanceStats distance_stats(std::vector<double> d) {
+DistanceStats distanceStats(std::vector<double> d) {
   DistanceStats s;
   s.count = d.size();
   if (d.empty()) return s;

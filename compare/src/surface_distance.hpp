@@ -14,7 +14,7 @@ namespace overmps::compare {
 
 /// Reads a surface: legacy VTK (.vtk, polydata as OpenFOAM writes it) or XML (.vtp), and
 /// triangulates it. Throws InputError if unreadable or without cells.
-vtkSmartPointer<vtkPolyData> read_surface(const std::filesystem::path& file);
+vtkSmartPointer<vtkPolyData> readSurface(const std::filesystem::path& file);
 
 /// Unsigned distance to the closest point of any cell of the surface (vtkStaticCellLocator).
 class SurfaceDistance {
@@ -36,6 +36,6 @@ struct DistanceStats {
   std::size_t count = 0;
   double mean = 0, p95 = 0, max = 0;
 };
-DistanceStats distance_stats(std::vector<double> d);
+DistanceStats distanceStats(std::vector<double> d);
 
 }  // namespace overmps::compare

@@ -25,7 +25,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-std::vector<std::string> split_ws(const std::string& s) {
+std::vector<std::string> splitWs(const std::string& s) {
   std::vector<std::string> out;
   std::istringstream is(s);
   std::string w;
@@ -33,7 +33,7 @@ std::vector<std::string> split_ws(const std::string& s) {
   return out;
 }
 
-double parse_number(const std::string& field, const std::filesystem::path& file, long line) {
+double parseNumber(const std::string& field, const std::filesystem::path& file, long line) {
   std::string f = trim(field);
   if (f.empty()) throw InputError(file, "empty field where a number was expected", line);
   char* end = nullptr;
@@ -43,7 +43,7 @@ double parse_number(const std::string& field, const std::filesystem::path& file,
   return d;
 }
 
-std::vector<std::string> read_lines(const std::filesystem::path& file) {
+std::vector<std::string> readLines(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file, "cannot open file");
   std::vector<std::string> lines;

@@ -13,12 +13,12 @@ std::string trim(const std::string& s);
 std::vector<std::string> split(const std::string& s, char sep);
 
 /// Splits on runs of whitespace.
-std::vector<std::string> split_ws(const std::string& s);
+std::vector<std::string> splitWs(const std::string& s);
 
 /// Parses a whole field as a double (accepts nan/inf); throws InputError(file, line) if not.
-double parse_number(const std::string& field, const std::filesystem::path& file, long line);
+double parseNumber(const std::string& field, const std::filesystem::path& file, long line);
 
 /// Reads a whole file into lines (throws InputError if it cannot be opened).
-std::vector<std::string> read_lines(const std::filesystem::path& file);
+std::vector<std::string> readLines(const std::filesystem::path& file);
 
 }  // namespace overmps::compare

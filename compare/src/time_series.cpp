@@ -41,7 +41,7 @@ void normalise(TimeSeries& s) {
   s = std::move(out);
 }
 
-std::vector<double> make_clock(double t0, double t1, double dt) {
+std::vector<double> makeClock(double t0, double t1, double dt) {
   std::vector<double> c;
   if (!(dt > 0) || !(t1 >= t0)) return c;
   long k0 = static_cast<long>(std::ceil(t0 / dt - 1e-9));
@@ -57,7 +57,7 @@ std::vector<double> resample(const TimeSeries& s, const std::vector<double>& tim
   return out;
 }
 
-std::optional<double> first_crossing(const TimeSeries& s, double level, double from) {
+std::optional<double> firstCrossing(const TimeSeries& s, double level, double from) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.t[i] < from) continue;
     if (s.v[i] >= level) {

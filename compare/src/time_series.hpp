@@ -13,11 +13,11 @@ struct TimeSeries {
 
   bool empty() const { return t.empty(); }
   std::size_t size() const { return t.size(); }
-  double t_begin() const { return t.front(); }
-  double t_end() const { return t.back(); }
+  double tBegin() const { return t.front(); }
+  double tEnd() const { return t.back(); }
   void push(double time, double value) { t.push_back(time); v.push_back(value); }
 
-  /// Linear interpolation at `time`; NaN outside [t_begin, t_end] (1e-12 s tolerance).
+  /// Linear interpolation at `time`; NaN outside [tBegin(), tEnd()] (1e-12 s tolerance).
   double at(double time) const;
 };
 
@@ -26,7 +26,7 @@ void normalise(TimeSeries& s);
 
 /// The common clock of period dt on [t0, t1]: t_k = k * dt for every integer k with
 /// t0 <= k dt <= t1 (so 1 kHz clocks of different signals share their samples exactly).
-std::vector<double> make_clock(double t0, double t1, double dt);
+std::vector<double> makeClock(double t0, double t1, double dt);
 
 /// Values of `s` at `times` by linear interpolation (NaN outside the range of s).
 std::vector<double> resample(const TimeSeries& s, const std::vector<double>& times);
@@ -34,7 +34,7 @@ std::vector<double> resample(const TimeSeries& s, const std::vector<double>& tim
 /// First time t >= from at which the signal reaches `level` from below:
 /// the first sample pair with v[i-1] < level <= v[i], located by linear interpolation
 /// (or t[0] itself when v[0] >= level and t[0] >= from). Empty when never reached.
-std::optional<double> first_crossing(const TimeSeries& s, double level,
+std::optional<double> firstCrossing(const TimeSeries& s, double level,
                                      double from = -1e300);
 
 struct Extremum {

@@ -13,9 +13,9 @@ namespace overmps::compare {
 
 namespace fs = std::filesystem;
 
-TimeSeries height_from_alpha_probes(const FoamTable& t, const fs::path& file) {
+TimeSeries heightFromAlphaProbes(const FoamTable& t, const fs::path& file) {
   TimeSeries h;
-  auto loc = probe_locations(t);
+  auto loc = probeLocations(t);
   std::size_t n = t.rows.empty() ? loc.size() : t.rows.front().size() - 1;
   if (n < 2) return h;
   double dz;
@@ -35,10 +35,10 @@ TimeSeries height_from_alpha_probes(const FoamTable& t, const fs::path& file) {
   return h;
 }
 
-void read_interfoam_log(const fs::path& file, VofCase& c) {
+void readInterfoamLog(const fs::path& file, VofCase& c) {
   std::regex exec(R"(ExecutionTime\s*=\s*([0-9.eE+-]+)\s*s\s+ClockTime\s*=\s*([0-9.eE+-]+)\s*s)");
   std::regex time(R"(^Time\s*=\s*([0-9.eE+-]+)\s*$)");
-  for (const auto& l : read_lines(file)) {
+  for (const auto& l : readLines(file)) {
     std::smatch m;
     std::string s = trim(l);
     if (std::regex_search(s, m, exec)) {
@@ -50,19 +50,19 @@ void read_interfoam_log(const fs::path& file, VofCase& c) {
   }
 }
 
-std::vector<fs::path> read_solver_info(const fs::path& dir, VofCase& c) {
+std::vector<fs::path> readSolverInfo(const fs::path& dir, VofCase& c) {
   // One file per start time (a restart adds one); a later one overrides the times it covers.
   std::vector<std::pair<double, long>> rows;  // time, p_rgh iterations
   std::vector<fs::path> used;
-  for (const auto& [t0, d] : time_directories(dir)) {
+  for (const auto& [t0, d] : timeDirectories(dir)) {
     const fs::path f = d / "solverInfo.dat";
     if (!fs::is_regular_file(f)) continue;
     used.push_back(f);
     while (!rows.empty() && rows.back().first >= t0) rows.pop_back();
     long col = -1, ln = 0;
-    for (const auto& line : read_lines(f)) {
+    for (const auto& line : readLines(f)) {
       ++ln;
-      const auto w = split_ws(trim(line));
+      const auto w = splitWs(trim(line));
       if (w.empty()) continue;
       if (w[0] == "#") {  // "# Time  p_rgh_solver  p_rgh_initial  p_rgh_final  p_rgh_iters ..."
         for (std::size_t k = 1; k < w.size(); ++k)
@@ -72,7 +72,7 @@ std::vector<fs::path> read_solver_info(const fs::path& dir, VofCase& c) {
       if (w[0][0] == '#') continue;
       if (col < 0) throw InputError(f, "no p_rgh_iters column in the header", ln);
       if (long(w.size()) <= col) throw InputError(f, "a row without its p_rgh_iters column", ln);
-      rows.emplace_back(parse_number(w[0], f, ln), long(parse_number(w[col], f, ln)));
+      rows.emplace_back(parseNumber(w[0], f, ln), long(parseNumber(w[col], f, ln)));
     }
   }
   if (rows.empty()) return used;
@@ -85,7 +85,7 @@ std::vector<fs::path> read_solver_info(const fs::path& dir, VofCase& c) {
   return used;
 }
 
-std::optional<long> read_mesh_cells(const fs::path& owner) {
+std::optional<long> readMeshCells(const fs::path& owner) {
   std::ifstream in(owner, std::ios::binary);
   std::string head(4096, '\0');
   in.read(head.data(), std::streamsize(head.size()));
@@ -96,13 +96,13 @@ std::optional<long> read_mesh_cells(const fs::path& owner) {
   return std::nullopt;
 }
 
-VofCase read_vof_case(const fs::path& dir) {
+VofCase readVofCase(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir, "VOF case directory not found");
   VofCase c;
   c.dir = dir;
   fs::path pp = dir / "postProcessing";
 
-  auto p = read_merged_foam_table(pp / "probes", "p", &c.files_read);
+  auto p = readMergedFoamTable(pp / "probes", "p", &c.files_read);
   if (p.rows.empty()) {
     c.missing.push_back("postProcessing/probes/<t0>/p");
   } else {
@@ -118,16 +118,16 @@ VofCase read_vof_case(const fs::path& dir) {
   for (int k = 1; k <= 4; ++k) {
     std::string name = "height" + std::string("H") + std::to_string(k);
     std::vector<fs::path> used;
-    auto t = read_merged_foam_table(pp / name, "alpha.water", &used);
+    auto t = readMergedFoamTable(pp / name, "alpha.water", &used);
     if (t.rows.empty()) {
       c.missing.push_back("postProcessing/" + name + "/<t0>/alpha.water");
       continue;
     }
     c.files_read.insert(c.files_read.end(), used.begin(), used.end());
-    c.height["H" + std::to_string(k)] = height_from_alpha_probes(t, used.front());
+    c.height["H" + std::to_string(k)] = heightFromAlphaProbes(t, used.front());
   }
 
-  for (const auto& [t, d] : time_directories(pp / "freeSurface")) {
+  for (const auto& [t, d] : timeDirectories(pp / "freeSurface")) {
     for (const auto& e : fs::directory_iterator(d)) {
       auto ext = e.path().extension().string();
       if (e.is_regular_file() && (ext == ".vtk" || ext == ".vtp")) {
@@ -138,7 +138,7 @@ VofCase read_vof_case(const fs::path& dir) {
   }
   if (c.surfaces.empty()) c.missing.push_back("postProcessing/freeSurface/<time>/*.vtk");
 
-  auto wv = read_merged_foam_table(pp / "waterVolume", "volFieldValue.dat", &c.files_read);
+  auto wv = readMergedFoamTable(pp / "waterVolume", "volFieldValue.dat", &c.files_read);
   if (wv.rows.empty() || wv.rows.front().size() < 2) {
     c.missing.push_back("postProcessing/waterVolume/<t0>/volFieldValue.dat");
   } else {
@@ -148,15 +148,15 @@ VofCase read_vof_case(const fs::path& dir) {
     c.water_volume = std::move(s);
   }
 
-  auto info = read_solver_info(pp / "solverInfo", c);
+  auto info = readSolverInfo(pp / "solverInfo", c);
   if (info.empty()) c.missing.push_back("postProcessing/solverInfo/<t0>/solverInfo.dat");
   c.files_read.insert(c.files_read.end(), info.begin(), info.end());
-  c.cells = read_mesh_cells(dir / "constant/polyMesh/owner");
+  c.cells = readMeshCells(dir / "constant/polyMesh/owner");
   if (!c.cells) c.missing.push_back("constant/polyMesh/owner: the nCells note");
 
   if (fs::is_regular_file(dir / "log.interFoam")) {
     const auto end_time = c.end_time;
-    read_interfoam_log(dir / "log.interFoam", c);
+    readInterfoamLog(dir / "log.interFoam", c);
     if (end_time) c.end_time = end_time;  // solverInfo's, not the log's
     c.files_read.push_back(dir / "log.interFoam");
     if (!c.wall_time_s) c.missing.push_back("log.interFoam: ExecutionTime/ClockTime line");
@@ -166,7 +166,7 @@ VofCase read_vof_case(const fs::path& dir) {
   return c;
 }
 
-const std::pair<double, fs::path>* nearest_surface(const VofCase& c, double time) {
+const std::pair<double, fs::path>* nearestSurface(const VofCase& c, double time) {
   const std::pair<double, fs::path>* best = nullptr;
   for (const auto& s : c.surfaces)
     if (!best || std::abs(s.first - time) < std::abs(best->first - time)) best = &s;

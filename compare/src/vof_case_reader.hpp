@@ -42,22 +42,22 @@ struct VofCase {
 };
 
 /// Throws InputError if `dir` is not a directory or a present file is malformed.
-VofCase read_vof_case(const std::filesystem::path& dir);
+VofCase readVofCase(const std::filesystem::path& dir);
 
 /// Height of water from a column of alpha probes (see above); empty if fewer than 2 probes.
-TimeSeries height_from_alpha_probes(const struct FoamTable& t, const std::filesystem::path& file);
+TimeSeries heightFromAlphaProbes(const struct FoamTable& t, const std::filesystem::path& file);
 
 /// Parses an interFoam log (wall/CPU time, last time step). Missing values stay empty.
-void read_interfoam_log(const std::filesystem::path& file, VofCase& c);
+void readInterfoamLog(const std::filesystem::path& file, VofCase& c);
 
 /// Reads postProcessing/solverInfo (`dir`): steps, end time, p_rgh iterations. Returns the
 /// files read (none: the values stay empty). Throws InputError on a malformed row.
-std::vector<std::filesystem::path> read_solver_info(const std::filesystem::path& dir, VofCase& c);
+std::vector<std::filesystem::path> readSolverInfo(const std::filesystem::path& dir, VofCase& c);
 
 /// The cell count in the header note of an OpenFOAM polyMesh/owner file (empty if none).
-std::optional<long> read_mesh_cells(const std::filesystem::path& owner);
+std::optional<long> readMeshCells(const std::filesystem::path& owner);
 
 /// The isosurface whose time is nearest `time` (nullptr if there is none).
-const std::pair<double, std::filesystem::path>* nearest_surface(const VofCase& c, double time);
+const std::pair<double, std::filesystem::path>* nearestSurface(const VofCase& c, double time);
 
 }  // namespace overmps::compare

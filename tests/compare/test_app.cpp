@@ -44,7 +44,7 @@ struct Fixture {
         if (x < 1.5) frame.push_back({{x, y, 0.31}, 0, 1, 0});  // coarse in the overlap: ignored
         frame.push_back({{x, y, -0.02}, 1, 0, 0});
       }
-    write_mps_run(run, csv.str(),
+    writeMpsRun(run, csv.str(),
                   R"({"status": "completed", "end_time": 1.0, "steps": 1000, "wall_time_s": 12.5,
                       "particles": {"fluid": 900, "wall": 300, "dummy": 0, "total": 1200},
                       "ppe_iterations": {"mean": 20, "max": 40}, "fluid_volume": {"initial": 0.6754, "final": 0.6754},
@@ -67,7 +67,7 @@ struct Fixture {
     writeFile(vof / "postProcessing/probes/0/p", p.str());
     writeFile(vof / "postProcessing/heightH2/0/alpha.water", h.str());
     writeFile(vof / "log.interFoam", "Time = 1\nExecutionTime = 80 s  ClockTime = 90 s\nEnd\n");
-    write_plane(vof / "postProcessing/freeSurface/0.56/freeSurface.vtp", 0.25, -0.1, 3.4, -0.1, 1.1, 20);
+    writePlane(vof / "postProcessing/freeSurface/0.56/freeSurface.vtp", 0.25, -0.1, 3.4, -0.1, 1.1, 20);
     // experiment: P1 peaks 10000 Pa at 0.42 s; H2 (column 11) 0.25 m after 0.38 s
     std::ostringstream e;
     e << "Time (s) P1 (Pa) P2 (Pa) P3 (Pa) P4 (Pa) P5 (Pa) P6 (Pa) P7 (Pa) P8 (Pa) H1 (m) H2 (m) H3 (m) H4 (m)\n";
@@ -79,7 +79,7 @@ struct Fixture {
     }
     writeFile(exp, e.str());
   }
-  int run_tool(const std::string& args, std::string* out = nullptr) {
+  int runTool(const std::string& args, std::string* out = nullptr) {
     const int rc = support::runCommand(std::string(OVERMPS_COMPARE_EXE) + " " + args, d / "stdout.txt");
     if (out) *out = slurp(d / "stdout.txt");
     return rc;
@@ -96,7 +96,7 @@ nlohmann::json load(const fs::path& f) { return nlohmann::json::parse(slurp(f));
 TEST(App, WritesMetricsReportAndPlots) {
   Fixture f;
   std::string out;
-  int rc = f.run_tool(f.common() + " --out " + (f.d / "rep").string(), &out);
+  int rc = f.runTool(f.common() + " --out " + (f.d / "rep").string(), &out);
   ASSERT_EQ(rc, 0) << out;
   auto m = load(f.d / "rep" / "metrics.json");
   const auto& r = m["runs"]["ov"];
@@ -137,12 +137,12 @@ TEST(App, CriteriaExitCodes) {
   writeFile(f.d / "missing.yaml", "runs.ov.P7.vs_exp.peak_rel_error: {max: 0.1}\n");
   writeFile(f.d / "bad.yaml", "runs.ov.P1.peak: {max: 1}\nruns.ov.P1.peak_time: {upper: 1}\n");
   std::string out;
-  EXPECT_EQ(f.run_tool(f.common() + " --no-plots --out " + (f.d / "r1").string() + " --criteria " + (f.d / "ok.yaml").string(), &out), 0) << out;
-  EXPECT_EQ(f.run_tool(f.common() + " --no-plots --out " + (f.d / "r2").string() + " --criteria " + (f.d / "fail.yaml").string(), &out), 1) << out;
+  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r1").string() + " --criteria " + (f.d / "ok.yaml").string(), &out), 0) << out;
+  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r2").string() + " --criteria " + (f.d / "fail.yaml").string(), &out), 1) << out;
   EXPECT_NE(out.find("FAIL runs.ov.P1.vs_exp.peak_rel_error"), std::string::npos) << out;
-  EXPECT_EQ(f.run_tool(f.common() + " --no-plots --out " + (f.d / "r3").string() + " --criteria " + (f.d / "missing.yaml").string(), &out), 1) << out;
+  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r3").string() + " --criteria " + (f.d / "missing.yaml").string(), &out), 1) << out;
   EXPECT_NE(out.find("no such metric"), std::string::npos) << out;
-  EXPECT_EQ(f.run_tool(f.common() + " --no-plots --out " + (f.d / "r4").string() + " --criteria " + (f.d / "bad.yaml").string(), &out), 2) << out;
+  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r4").string() + " --criteria " + (f.d / "bad.yaml").string(), &out), 2) << out;
   EXPECT_NE(out.find("bad.yaml:2"), std::string::npos) << out;
   EXPECT_NE(out.find("runs.ov.P1.peak_time"), std::string::npos) << out;
 }
@@ -150,17 +150,17 @@ TEST(App, CriteriaExitCodes) {
 TEST(App, BadInputsExitTwoNamingTheFile) {
   Fixture f;
   std::string out;
-  EXPECT_EQ(f.run_tool("--mps " + (f.d / "nope").string() + " --out " + (f.d / "r").string(), &out), 2);
+  EXPECT_EQ(f.runTool("--mps " + (f.d / "nope").string() + " --out " + (f.d / "r").string(), &out), 2);
   EXPECT_NE(out.find("nope"), std::string::npos) << out;
   writeFile(f.run / "probes.csv", "time,P1\n0,0\n0.001,zz\n");
-  EXPECT_EQ(f.run_tool(f.common() + " --out " + (f.d / "r").string(), &out), 2);
+  EXPECT_EQ(f.runTool(f.common() + " --out " + (f.d / "r").string(), &out), 2);
   EXPECT_NE(out.find("probes.csv:3"), std::string::npos) << out;
 }
 
 TEST(App, MissingExperimentComparesAgainstVofOnly) {
   Fixture f;
   std::string out;
-  ASSERT_EQ(f.run_tool("--mps " + f.run.string() + " --vof " + f.vof.string() + " --exp " +
+  ASSERT_EQ(f.runTool("--mps " + f.run.string() + " --vof " + f.vof.string() + " --exp " +
                            (f.d / "absent.dat").string() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
   auto m = load(f.d / "r" / "metrics.json");
   EXPECT_FALSE(m["inputs"]["experiment"]["available"].get<bool>());
@@ -176,7 +176,7 @@ TEST(App, FurtherVofCasesJoinTheRunTimeComparison) {
   Fixture f;
   fs::copy(f.vof, f.d / "vof2", fs::copy_options::recursive);
   std::string out;
-  ASSERT_EQ(f.run_tool(f.common() + " --vof " + (f.d / "vof2").string() + ":vof-coarse --out " + (f.d / "r").string(),
+  ASSERT_EQ(f.runTool(f.common() + " --vof " + (f.d / "vof2").string() + ":vof-coarse --out " + (f.d / "r").string(),
                        &out), 0) << out;
   auto m = load(f.d / "r" / "metrics.json");
   ASSERT_TRUE(m["vof_runs"].contains("vof-coarse")) << m["vof_runs"].dump();
@@ -197,7 +197,7 @@ TEST(App, FurtherVofCasesJoinTheRunTimeComparison) {
 TEST(App, ExperimentFileIsIdentifiedBySha256) {
   Fixture f;
   std::string out;
-  ASSERT_EQ(f.run_tool(f.common() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
+  ASSERT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
   EXPECT_NE(out.find("differs from the SPHERIC Test 2 series"), std::string::npos) << out;
   auto e = load(f.d / "r" / "metrics.json")["inputs"]["experiment"];
   EXPECT_FALSE(e["sha256_matches"].get<bool>());
@@ -225,7 +225,7 @@ TEST(App, PublishedSeriesMatchesItsSha256) {
   if (!fs::exists(real)) GTEST_SKIP() << real << " not present";
   Fixture f;
   std::string out;
-  ASSERT_EQ(f.run_tool("--mps " + f.run.string() + ":ov --exp " + real.string() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
+  ASSERT_EQ(f.runTool("--mps " + f.run.string() + ":ov --exp " + real.string() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
   EXPECT_TRUE(load(f.d / "r" / "metrics.json")["inputs"]["experiment"]["sha256_matches"].get<bool>());
 }
 
@@ -233,14 +233,14 @@ TEST(App, PublishedSeriesMatchesItsSha256) {
 TEST(App, VersionAndProvenance) {
   Fixture f;
   std::string out;
-  ASSERT_EQ(f.run_tool("--version", &out), 0);
+  ASSERT_EQ(f.runTool("--version", &out), 0);
   EXPECT_EQ(out.rfind("overmps-compare " OVERMPS_VERSION " (commit ", 0), 0u) << out;
   auto rj = load(f.run / "run.json");
   rj["provenance"] = {{"version", "0.0.7"}, {"commit", "feedc0ffee12"}, {"build_type", "Release"},
                       {"compiler", "GNU 12.2.0"}, {"host", "rig-3"}, {"date", "2026-12-17T10:00:00Z"},
                       {"command", "overmps run a.yaml --out 'a|b'"}};
   writeFile(f.run / "run.json", rj.dump());
-  ASSERT_EQ(f.run_tool(f.common() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
+  ASSERT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
   const auto m = load(f.d / "r" / "metrics.json");
   EXPECT_EQ(m["provenance"]["version"], OVERMPS_VERSION);
   EXPECT_NE(m["provenance"]["command"].get<std::string>().find("--no-plots"), std::string::npos);
@@ -285,7 +285,7 @@ TEST(App, HtmlReportIsSelfContained) {
   writeFile(f.d / "rep" / "views" / "views.json",
              R"({"views": [{"time": 0.56, "mps_time": 0.56, "mps_png": "mps-0.56.png"}]})");
   std::string out;
-  ASSERT_EQ(f.run_tool(f.common() + " --out " + (f.d / "rep").string(), &out), 0) << out;
+  ASSERT_EQ(f.runTool(f.common() + " --out " + (f.d / "rep").string(), &out), 0) << out;
   const std::string md = slurp(f.d / "rep" / "report.md");
   const std::string html = slurp(f.d / "rep" / "report.html");
   ASSERT_NE(md.find("## ParaView views"), std::string::npos);
@@ -298,7 +298,7 @@ TEST(App, HtmlReportIsSelfContained) {
   EXPECT_NE(html.find("<h2>Provenance</h2>"), std::string::npos);
   // A views directory given but empty is bad input.
   fs::create_directories(f.d / "noviews");
-  EXPECT_EQ(f.run_tool(f.common() + " --no-plots --views " + (f.d / "noviews").string() + " --out " + (f.d / "r2").string(), &out), 2);
+  EXPECT_EQ(f.runTool(f.common() + " --no-plots --views " + (f.d / "noviews").string() + " --out " + (f.d / "r2").string(), &out), 2);
   EXPECT_NE(out.find("views.json"), std::string::npos) << out;
 }
 
@@ -309,7 +309,7 @@ TEST(App, HtmlReportRendersInChromium) {
   if (!fs::exists(chromium)) GTEST_SKIP() << "no /usr/bin/chromium: report.html not rendered (Debian: chromium)";
   Fixture f;
   std::string out;
-  ASSERT_EQ(f.run_tool(f.common() + " --out " + (f.d / "rep").string(), &out), 0) << out;
+  ASSERT_EQ(f.runTool(f.common() + " --out " + (f.d / "rep").string(), &out), 0) << out;
   const std::string md = slurp(f.d / "rep" / "report.md");
   writeFile(f.d / "rep" / "harness.html",
              "<!DOCTYPE html><html><head><title>loading</title></head><body>"

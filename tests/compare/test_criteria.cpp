@@ -21,15 +21,15 @@ json metrics() {
 
 TEST(JsonPath, DottedKeysAndWildcard) {
   auto m = metrics();
-  auto a = resolve_path(m, "runs.kleefsman-uni-coarse.surface.0.56.whole.mean");
+  auto a = resolvePath(m, "runs.kleefsman-uni-coarse.surface.0.56.whole.mean");
   ASSERT_EQ(a.size(), 1u);
   EXPECT_DOUBLE_EQ(a[0].value->get<double>(), 0.03);
-  auto b = resolve_path(m, "runs.fine.v2.H2.vs_exp.nmae");
+  auto b = resolvePath(m, "runs.fine.v2.H2.vs_exp.nmae");
   ASSERT_EQ(b.size(), 1u);
   EXPECT_DOUBLE_EQ(b[0].value->get<double>(), 0.05);
-  auto w = resolve_path(m, "runs.*.P1.vs_exp.peak_rel_error");
+  auto w = resolvePath(m, "runs.*.P1.vs_exp.peak_rel_error");
   ASSERT_EQ(w.size(), 2u);
-  EXPECT_TRUE(resolve_path(m, "runs.nope.P1").empty());
+  EXPECT_TRUE(resolvePath(m, "runs.nope.P1").empty());
 }
 
 TEST(Criteria, PassFailAndMissing) {
@@ -41,12 +41,12 @@ TEST(Criteria, PassFailAndMissing) {
              "runs.*.H2.vs_exp.nmae: {min: 0.01}\n"
              "runs.kleefsman-uni-coarse.P9.vs_exp.peak_rel_error: {max: 1}\n"
              "runs.kleefsman-uni-coarse.P2.onset_time: {max: 1}\n");
-  auto c = read_criteria(d / "c.yaml");
+  auto c = readCriteria(d / "c.yaml");
   ASSERT_EQ(c.size(), 5u);
   EXPECT_EQ(c[0].line, 2);
   EXPECT_DOUBLE_EQ(*c[0].max, 0.5);
   EXPECT_FALSE(c[0].min.has_value());
-  auto r = evaluate_criteria(c, metrics());
+  auto r = evaluateCriteria(c, metrics());
   ASSERT_EQ(r.size(), 6u);  // the wildcard expands to two runs
   EXPECT_TRUE(r[0].pass);
   EXPECT_FALSE(r[1].pass);
@@ -62,17 +62,17 @@ TEST(Criteria, PassFailAndMissing) {
 TEST(Criteria, BadFilesNameFileLineAndKey) {
   TempDir d;
   writeFile(d / "bad1.yaml", "a.b: {max: 0.5}\nc.d: {maximum: 3}\n");
-  const auto e = input_error_of([&] { read_criteria(d / "bad1.yaml"); });
+  const auto e = inputErrorOf([&] { readCriteria(d / "bad1.yaml"); });
   ASSERT_TRUE(e);
   EXPECT_EQ(e->line(), 2);
   const std::string w = e->what();
   EXPECT_NE(w.find("bad1.yaml:2"), std::string::npos) << w;
   EXPECT_NE(w.find("c.d"), std::string::npos) << w;
   writeFile(d / "bad2.yaml", "a.b: {max: 0.5}\nx.y: {max: [1, 2\n");
-  EXPECT_THROW(read_criteria(d / "bad2.yaml"), InputError);
+  EXPECT_THROW(readCriteria(d / "bad2.yaml"), InputError);
   writeFile(d / "bad3.yaml", "a.b: 0.5\n");
-  EXPECT_THROW(read_criteria(d / "bad3.yaml"), InputError);
+  EXPECT_THROW(readCriteria(d / "bad3.yaml"), InputError);
   writeFile(d / "bad4.yaml", "a.b: {max: lots}\n");
-  EXPECT_THROW(read_criteria(d / "bad4.yaml"), InputError);
-  EXPECT_THROW(read_criteria(d / "absent.yaml"), InputError);
+  EXPECT_THROW(readCriteria(d / "bad4.yaml"), InputError);
+  EXPECT_THROW(readCriteria(d / "absent.yaml"), InputError);
 }

@@ -21,7 +21,7 @@ namespace overmps::compare::testing {
 
 namespace fs = std::filesystem;
 
-void write_vtu(const fs::path& file, const std::vector<FixtureParticle>& p, bool with_level) {
+void writeVtu(const fs::path& file, const std::vector<FixtureParticle>& p, bool with_level) {
   fs::create_directories(file.parent_path());
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
@@ -62,7 +62,7 @@ void write_vtu(const fs::path& file, const std::vector<FixtureParticle>& p, bool
 }
 
 namespace {
-void write_poly(const fs::path& file, vtkPolyData* pd) {
+void writePoly(const fs::path& file, vtkPolyData* pd) {
   fs::create_directories(file.parent_path());
   if (file.extension() == ".vtp") {
     vtkNew<vtkXMLPolyDataWriter> w;
@@ -78,7 +78,7 @@ void write_poly(const fs::path& file, vtkPolyData* pd) {
 }
 }  // namespace
 
-void write_plane(const fs::path& file, double z0, double x0, double x1, double y0, double y1, int n) {
+void writePlane(const fs::path& file, double z0, double x0, double x1, double y0, double y1, int n) {
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> polys;
   for (int j = 0; j <= n; ++j)
@@ -92,10 +92,10 @@ void write_plane(const fs::path& file, double z0, double x0, double x1, double y
   vtkNew<vtkPolyData> pd;
   pd->SetPoints(pts);
   pd->SetPolys(polys);
-  write_poly(file, pd);
+  writePoly(file, pd);
 }
 
-void write_sphere(const fs::path& file, const Vec3& c, double r, int n) {
+void writeSphere(const fs::path& file, const Vec3& c, double r, int n) {
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> polys;
   const double pi = std::acos(-1.0);
@@ -117,10 +117,10 @@ void write_sphere(const fs::path& file, const Vec3& c, double r, int n) {
   vtkNew<vtkPolyData> pd;
   pd->SetPoints(pts);
   pd->SetPolys(polys);
-  write_poly(file, pd);
+  writePoly(file, pd);
 }
 
-void write_mps_run(const fs::path& dir, const std::string& probes_csv, const std::string& run_json,
+void writeMpsRun(const fs::path& dir, const std::string& probes_csv, const std::string& run_json,
                    const std::vector<std::pair<double, std::vector<FixtureParticle>>>& frames) {
   writeFile(dir / "probes.csv", probes_csv);
   writeFile(dir / "run.json", run_json);
@@ -129,7 +129,7 @@ void write_mps_run(const fs::path& dir, const std::string& probes_csv, const std
   for (std::size_t k = 0; k < frames.size(); ++k) {
     char name[64];
     std::snprintf(name, sizeof name, "vtk/particles_%05zu.vtu", k);
-    write_vtu(dir / name, frames[k].second);
+    writeVtu(dir / name, frames[k].second);
     pvd += "    <DataSet timestep=\"" + std::to_string(frames[k].first) + "\" group=\"\" part=\"0\" file=\"" + name + "\"/>\n";
   }
   pvd += "  </Collection>\n</VTKFile>\n";

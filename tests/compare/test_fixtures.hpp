@@ -19,7 +19,7 @@ using support::writeFile;
 
 /// The InputError that `f` throws; empty, and a failure of the test, when it throws none.
 template <class F>
-std::optional<InputError> input_error_of(F&& f) {
+std::optional<InputError> inputErrorOf(F&& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -36,20 +36,20 @@ struct FixtureParticle {
 
 /// A .vtu with point arrays pressure, velocity, type, free_surface, number_density and
 /// (if with_level) level, binary appended XML like `overmps run` writes.
-void write_vtu(const std::filesystem::path& file, const std::vector<FixtureParticle>& p,
+void writeVtu(const std::filesystem::path& file, const std::vector<FixtureParticle>& p,
                bool with_level = true);
 
 /// A horizontal plane z = z0 over [x0, x1] x [y0, y1], n x n quads split into triangles;
 /// .vtp (XML) or .vtk (legacy) by the extension.
-void write_plane(const std::filesystem::path& file, double z0, double x0, double x1, double y0,
+void writePlane(const std::filesystem::path& file, double z0, double x0, double x1, double y0,
                  double y1, int n);
 
 /// A sphere of radius r about c (vtkSphereSource-like UV sphere), .vtp or .vtk.
-void write_sphere(const std::filesystem::path& file, const Vec3& c, double r, int n);
+void writeSphere(const std::filesystem::path& file, const Vec3& c, double r, int n);
 
 /// A complete MPS run directory: probes.csv (given text), run.json (given text), and when
 /// frames is non-empty particles.pvd + vtk/particles_NNNNN.vtu at the given times.
-void write_mps_run(const std::filesystem::path& dir, const std::string& probes_csv,
+void writeMpsRun(const std::filesystem::path& dir, const std::string& probes_csv,
                    const std::string& run_json,
                    const std::vector<std::pair<double, std::vector<FixtureParticle>>>& frames = {});
 

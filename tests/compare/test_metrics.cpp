@@ -26,7 +26,7 @@ TimeSeries constant(double v, double t0, double t1, double dt) {
 }  // namespace
 
 TEST(TimeSeries, ClockIsOnMultiplesOfDt) {
-  auto c = make_clock(0.0105, 0.0141, 1e-3);
+  auto c = makeClock(0.0105, 0.0141, 1e-3);
   ASSERT_EQ(c.size(), 4u);
   EXPECT_NEAR(c.front(), 0.011, 1e-15);
   EXPECT_NEAR(c.back(), 0.014, 1e-15);
@@ -39,7 +39,7 @@ TEST(TimeSeries, ClockIsOnMultiplesOfDt) {
 
 TEST(PressureMetrics, PeakValueTimeAndOnset) {
   auto p = pulse(10000.0, 0.42, 0.01);
-  auto st = pressure_stats(p);
+  auto st = pressureStats(p);
   EXPECT_NEAR(st.peak, 10000.0, 5.0);
   EXPECT_NEAR(st.peak_time, 0.42, 1.3e-3);
   // onset: 10000 exp(-x^2/2) = 1000 -> x = sqrt(2 ln 10) = 2.1460 widths before the peak
@@ -51,18 +51,18 @@ TEST(PressureMetrics, PeakValueTimeAndOnset) {
 // sample loses most of it (ratio about 10), and a constant is its own mean.
 TEST(PressureMetrics, BoxMeanKeepsAResolvedPeakAndExposesASpike) {
   auto wide = pulse(10000.0, 0.42, 0.01);
-  auto st = pressure_stats(wide);
+  auto st = pressureStats(wide);
   EXPECT_NEAR(st.peak_box, 10000.0 * (1 - std::pow(0.5e-3 / 0.01, 2) / 6), 10.0);
   ASSERT_TRUE(st.raw_over_box.has_value());
   EXPECT_NEAR(*st.raw_over_box, 1.0, 2e-3);
   TimeSeries spike = constant(0.0, 0.0, 0.5, 1e-4);
   spike.v[2000] = 30000.0;  // one sample of 0.1 ms at t = 0.2 s: the triangle holds 3 Pa s
-  auto sp = pressure_stats(spike);
+  auto sp = pressureStats(spike);
   EXPECT_NEAR(sp.peak, 30000.0, 1e-9);
   EXPECT_NEAR(sp.peak_box, 30000.0 * 1e-4 / 1e-3, 1e-6);
   EXPECT_NEAR(*sp.raw_over_box, 10.0, 1e-6);
-  EXPECT_NEAR(box_mean(constant(5.0, 0.0, 1.0, 1e-3), 0.5, 1e-3), 5.0, 1e-12);
-  EXPECT_TRUE(std::isnan(box_mean(constant(5.0, 0.0, 1.0, 1e-3), 0.0, 1e-3)));
+  EXPECT_NEAR(boxMean(constant(5.0, 0.0, 1.0, 1e-3), 0.5, 1e-3), 5.0, 1e-12);
+  EXPECT_TRUE(std::isnan(boxMean(constant(5.0, 0.0, 1.0, 1e-3), 0.0, 1e-3)));
 }
 
 TEST(PressureMetrics, ShiftGivesTimeErrorEqualToShiftAndScaleGivesPeakError) {
@@ -73,7 +73,7 @@ TEST(PressureMetrics, ShiftGivesTimeErrorEqualToShiftAndScaleGivesPeakError) {
     shifted.push(ref.t[i] + 0.025, ref.v[i]);  // 25 ms later
     scaled.push(ref.t[i], 0.8 * ref.v[i]);     // 20 % lower
   }
-  auto c = compare_pressure(shifted, ref);
+  auto c = comparePressure(shifted, ref);
   EXPECT_NEAR(c.peak_time_error, 0.025, 1e-12);
   ASSERT_TRUE(c.onset_time_error.has_value());
   EXPECT_NEAR(*c.onset_time_error, 0.025, 1e-12);
@@ -81,15 +81,15 @@ TEST(PressureMetrics, ShiftGivesTimeErrorEqualToShiftAndScaleGivesPeakError) {
   ASSERT_TRUE(c.window_rms_error.has_value());
   EXPECT_GT(*c.window_rms_error, 0.1);
   // window [onset_ref - 0.02, onset_ref + 0.1] on the 1 kHz clock
-  double on = *pressure_stats(ref).onset_time;
+  double on = *pressureStats(ref).onset_time;
   auto expected = static_cast<std::size_t>(std::floor((on + 0.1) / 1e-3) - std::ceil((on - 0.02) / 1e-3) + 1);
   EXPECT_EQ(c.window_samples, expected);
-  auto k = compare_pressure(scaled, ref);
+  auto k = comparePressure(scaled, ref);
   EXPECT_NEAR(k.peak_rel_error, 0.2, 1e-12);
   EXPECT_NEAR(k.peak_ratio, 0.8, 1e-12);
   EXPECT_NEAR(k.peak_time_error, 0.0, 1e-12);
   // identical signals: zero errors
-  auto z = compare_pressure(ref, ref);
+  auto z = comparePressure(ref, ref);
   EXPECT_DOUBLE_EQ(z.peak_rel_error, 0.0);
   EXPECT_NEAR(*z.window_rms_error, 0.0, 1e-12);
 }
@@ -102,7 +102,7 @@ TEST(PressureMetrics, WindowErrorOfAConstantOffset) {
     r.push(t, v);
     s.push(t, v + 200.0);
   }
-  auto c = compare_pressure(s, r);
+  auto c = comparePressure(s, r);
   EXPECT_NEAR(*c.window_rms_error, 0.1, 1e-12);
   EXPECT_NEAR(*c.window_mae, 0.1, 1e-12);
   // onset: the 1 kPa crossing between the samples 0.399 (0 Pa) and 0.400 (2 kPa)
@@ -113,9 +113,9 @@ TEST(PressureMetrics, WindowErrorOfAConstantOffset) {
 
 TEST(PressureMetrics, NoOnsetMeansNoWindow) {
   auto r = pulse(500.0, 0.4, 0.01);
-  auto c = compare_pressure(r, r);
+  auto c = comparePressure(r, r);
   EXPECT_FALSE(c.window_rms_error.has_value());
-  EXPECT_FALSE(pressure_stats(r).onset_time.has_value());
+  EXPECT_FALSE(pressureStats(r).onset_time.has_value());
 }
 
 TEST(HeightMetrics, StepArrivalAndMaximum) {
@@ -124,7 +124,7 @@ TEST(HeightMetrics, StepArrivalAndMaximum) {
     double t = k * 1e-3;
     h.push(t, t < 0.5 ? 0.001 : 0.001 + 0.2 * std::min(1.0, (t - 0.5) / 0.1));
   }
-  auto st = height_stats(h);
+  auto st = heightStats(h);
   ASSERT_TRUE(st.arrival_time.has_value());
   // rises 0.01 above the initial value at 0.5 + 0.1 * 0.01 / 0.2 = 0.505
   EXPECT_NEAR(*st.arrival_time, 0.505, 1e-9);
@@ -135,7 +135,7 @@ TEST(HeightMetrics, StepArrivalAndMaximum) {
 TEST(HeightMetrics, NmaeOfTwoConstantsKnownOffsetApart) {
   auto r = constant(0.30, 0.0, 2.0, 0.98e-3);
   auto s = constant(0.33, 0.5, 3.0, 1.7e-3);  // common range [0.5, 2.0]
-  auto c = compare_height(s, r);
+  auto c = compareHeight(s, r);
   ASSERT_TRUE(c.nmae.has_value());
   EXPECT_NEAR(*c.nmae, 0.03 / 0.30, 1e-9);
   EXPECT_NEAR(c.t_begin, 0.5, 1e-12);
@@ -152,7 +152,7 @@ TEST(HeightMetrics, ArrivalShiftIsArrivalError) {
     a.push(t, t < 0.3 ? 0.0 : 0.1);
     b.push(t, t < 0.36 ? 0.0 : 0.1);
   }
-  auto c = compare_height(b, a);
+  auto c = compareHeight(b, a);
   ASSERT_TRUE(c.arrival_time_error.has_value());
   EXPECT_NEAR(*c.arrival_time_error, 0.06, 1e-9);
 }

@@ -13,12 +13,12 @@ using namespace overmps::compare::testing;
 TEST(Plotter, ParetoFrontKeepsThePointsNoneBeatsInBoth) {
   const std::vector<GnuplotPlotter::Point> pts{
       {"uni-0.02", 400, 0.78}, {"ovl-0.04+0.02-small", 100, 0.82}, {"vof-0.02", 800, 0.20}, {"vof-0.04", 200, 0.25}};
-  const auto front = GnuplotPlotter::pareto_front(pts);
+  const auto front = GnuplotPlotter::paretoFront(pts);
   ASSERT_EQ(front.size(), 3u);
   EXPECT_EQ(front[0].label, "ovl-0.04+0.02-small");
   EXPECT_EQ(front[1].label, "vof-0.04");
   EXPECT_EQ(front[2].label, "vof-0.02");
-  EXPECT_TRUE(GnuplotPlotter::pareto_front({}).empty());
+  EXPECT_TRUE(GnuplotPlotter::paretoFront({}).empty());
 }
 
 TEST(Plotter, ScatterWritesItsFrontBesideItsPoints) {

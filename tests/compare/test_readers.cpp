@@ -20,7 +20,7 @@ using namespace overmps::compare::testing;
 TEST(ProbesCsv, ReadsColumnsByNameWithUnevenTime) {
   TempDir d;
   writeFile(d / "probes.csv", "time,P1,H2\n0,0,0.001\n0.0007,100.5,0.002\n0.0021,-3,0.25\n");
-  auto p = read_probes_csv(d / "probes.csv");
+  auto p = readProbesCsv(d / "probes.csv");
   ASSERT_EQ(p.size(), 2u);
   ASSERT_EQ(p.at("P1").size(), 3u);
   EXPECT_DOUBLE_EQ(p.at("P1").t[1], 0.0007);
@@ -32,15 +32,15 @@ TEST(ProbesCsv, ReadsColumnsByNameWithUnevenTime) {
 TEST(ProbesCsv, MalformedRowNamesFileAndLine) {
   TempDir d;
   writeFile(d / "probes.csv", "time,P1\n0,1\n0.001,abc\n");
-  const auto e = input_error_of([&] { read_probes_csv(d / "probes.csv"); });
+  const auto e = inputErrorOf([&] { readProbesCsv(d / "probes.csv"); });
   ASSERT_TRUE(e);
   EXPECT_EQ(e->line(), 3);
   EXPECT_NE(std::string(e->what()).find("probes.csv:3"), std::string::npos) << e->what();
   writeFile(d / "short.csv", "time,P1,P2\n0,1,2\n0.001,1\n");
-  EXPECT_THROW(read_probes_csv(d / "short.csv"), InputError);
+  EXPECT_THROW(readProbesCsv(d / "short.csv"), InputError);
   writeFile(d / "nohdr.csv", "t,P1\n0,1\n");
-  EXPECT_THROW(read_probes_csv(d / "nohdr.csv"), InputError);
-  EXPECT_THROW(read_probes_csv(d / "absent.csv"), InputError);
+  EXPECT_THROW(readProbesCsv(d / "nohdr.csv"), InputError);
+  EXPECT_THROW(readProbesCsv(d / "absent.csv"), InputError);
 }
 
 TEST(RunJson, ReadsSummaryAndScene) {
@@ -52,7 +52,7 @@ TEST(RunJson, ReadsSummaryAndScene) {
       "geometry": {"tank": {"min": [0,0,0], "max": [3.22,1,1]},
                    "obstacles": [{"min": [0.6635,0.295,0], "max": [0.8245,0.698,0.161]}]},
       "overlap": {"spacing": 0.02, "region": {"min": [0.4,0,0], "max": [1.2,1,0.6]}}}})");
-  auto r = read_run_info(d / "run.json");
+  auto r = readRunInfo(d / "run.json");
   EXPECT_EQ(r.status, "completed");
   EXPECT_EQ(r.scene_name, "kleefsman-ov");
   EXPECT_DOUBLE_EQ(*r.wall_time_s, 56.5);
@@ -68,7 +68,7 @@ TEST(RunJson, ReadsSummaryAndScene) {
 TEST(RunJson, MalformedJsonNamesLine) {
   TempDir d;
   writeFile(d / "run.json", "{\n  \"status\": \"completed\",\n  \"steps\": ,\n}\n");
-  const auto e = input_error_of([&] { read_run_info(d / "run.json"); });
+  const auto e = inputErrorOf([&] { readRunInfo(d / "run.json"); });
   ASSERT_TRUE(e);
   EXPECT_EQ(e->line(), 3) << e->what();
 }
@@ -76,14 +76,14 @@ TEST(RunJson, MalformedJsonNamesLine) {
 TEST(ParticleFrames, PvdListsFramesAndVtuArraysAreRead) {
   TempDir d;
   std::vector<FixtureParticle> a = {{{0.1, 0.2, 0.3}, 0, 1, 0}, {{1, 1, 1}, 1, 0, 0}, {{2, 0.5, 0.1}, 0, 0, 1}};
-  write_mps_run(d / "run", "time,P1\n0,0\n", "{}", {{0.0, a}, {0.54, a}, {0.58, a}});
-  auto pvd = read_pvd(d / "run" / "particles.pvd");
+  writeMpsRun(d / "run", "time,P1\n0,0\n", "{}", {{0.0, a}, {0.54, a}, {0.58, a}});
+  auto pvd = readPvd(d / "run" / "particles.pvd");
   ASSERT_EQ(pvd.size(), 3u);
   EXPECT_DOUBLE_EQ(pvd[1].time, 0.54);
-  const auto& near = nearest_frame(pvd, 0.561);
+  const auto& near = nearestFrame(pvd, 0.561);
   EXPECT_DOUBLE_EQ(near.time, 0.58);
-  EXPECT_DOUBLE_EQ(nearest_frame(pvd, 0.559).time, 0.54);
-  auto f = read_vtu(near.file);
+  EXPECT_DOUBLE_EQ(nearestFrame(pvd, 0.559).time, 0.54);
+  auto f = readVtu(near.file);
   ASSERT_EQ(f.size(), 3u);
   EXPECT_DOUBLE_EQ(f.position[2][0], 2.0);
   EXPECT_EQ(f.type[1], 1);
@@ -95,19 +95,19 @@ TEST(ParticleFrames, LevelAbsentMeansCoarseAndCompositeMask) {
   TempDir d;
   std::vector<FixtureParticle> p = {{{0.5, 0.5, 0.1}, 0, 1, 1}, {{0.5, 0.5, 0.1}, 0, 1, 1},
                                     {{2.0, 0.5, 0.1}, 0, 1, 0}, {{0.5, 0.5, 0.1}, 2, 0, 0}};
-  write_vtu(d / "nolevel.vtu", p, false);
-  auto f = read_vtu(d / "nolevel.vtu");
+  writeVtu(d / "nolevel.vtu", p, false);
+  auto f = readVtu(d / "nolevel.vtu");
   for (int l : f.level) EXPECT_EQ(l, 0);
-  write_vtu(d / "level.vtu", {{{0.5, 0.5, 0.1}, 0, 1, 1}, {{0.55, 0.5, 0.1}, 0, 1, 0},
+  writeVtu(d / "level.vtu", {{{0.5, 0.5, 0.1}, 0, 1, 1}, {{0.55, 0.5, 0.1}, 0, 1, 0},
                               {{2.0, 0.5, 0.1}, 0, 1, 0}, {{0.5, 0.5, 0.1}, 2, 0, 0}});
-  auto g = read_vtu(d / "level.vtu");
+  auto g = readVtu(d / "level.vtu");
   Box ov{{0, 0, 0}, {1, 1, 1}};
-  auto m = composite_fluid_mask(g, &ov);
+  auto m = compositeFluidMask(g, &ov);
   EXPECT_TRUE(m[0]);   // fine inside the overlap
   EXPECT_FALSE(m[1]);  // coarse inside the overlap: replaced by the fine level
   EXPECT_TRUE(m[2]);   // coarse outside
   EXPECT_FALSE(m[3]);  // dummy
-  EXPECT_THROW(read_vtu(d / "missing.vtu"), InputError);
+  EXPECT_THROW(readVtu(d / "missing.vtu"), InputError);
 }
 
 // A frame without the type array: an error, unless the run wrote fluid only.
@@ -122,8 +122,8 @@ TEST(ParticleFrames, TypeMayBeAbsentWhenTheRunWroteFluidOnly) {
   w->SetFileName((d / "f.vtu").c_str());
   w->SetInputData(g);
   ASSERT_EQ(w->Write(), 1);
-  EXPECT_THROW(read_vtu(d / "f.vtu"), InputError);
-  const auto f = read_vtu(d / "f.vtu", true);
+  EXPECT_THROW(readVtu(d / "f.vtu"), InputError);
+  const auto f = readVtu(d / "f.vtu", true);
   ASSERT_EQ(f.size(), 2u);
   EXPECT_EQ(f.type, std::vector<int>({0, 0}));
   EXPECT_FLOAT_EQ(float(f.position[1][2]), 0.6f);  // vtkPoints of float
@@ -136,7 +136,7 @@ TEST(Experiment, SwapsH1AndH3AndReadsAllColumns) {
              "Time (s) P1 (Pa) P2 (Pa) P3 (Pa) P4 (Pa) P5 (Pa) P6 (Pa) P7 (Pa) P8 (Pa) H1 (m) H2 (m) H3 (m) H4 (m)\n"
              "0.0 1 2 3 4 5 6 7 8 0.11 0.22 0.33 0.44\n"
              "0.001007 10 20 30 40 50 60 70 80 0.111 0.222 0.333 0.444\n \n");
-  auto e = read_experiment(d / "exp.dat");
+  auto e = readExperiment(d / "exp.dat");
   ASSERT_EQ(e.size(), 12u);
   EXPECT_DOUBLE_EQ(e.at("P1").v[1], 10);
   EXPECT_DOUBLE_EQ(e.at("P8").v[0], 8);
@@ -150,22 +150,22 @@ TEST(Experiment, SwapsH1AndH3AndReadsAllColumns) {
 TEST(Experiment, WrongColumnCountNamesLine) {
   TempDir d;
   writeFile(d / "exp.dat", "header\n0 1 2 3 4 5 6 7 8 9 10 11 12\n0.001 1 2 3\n");
-  const auto e = input_error_of([&] { read_experiment(d / "exp.dat"); });
+  const auto e = inputErrorOf([&] { readExperiment(d / "exp.dat"); });
   ASSERT_TRUE(e);
   EXPECT_EQ(e->line(), 3);
 }
 
 // FIPS 180-4 test vectors; the 56-byte one needs a second padding block, the long one many blocks.
 TEST(Sha256, KnownDigests) {
-  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+  EXPECT_EQ(sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
             "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  EXPECT_EQ(sha256_hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  EXPECT_EQ(sha256Hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
   TempDir d;
   writeFile(d / "abc", "abc");
-  EXPECT_EQ(sha256_file(d / "abc"), sha256_hex("abc"));
-  EXPECT_THROW(sha256_file(d / "absent"), InputError);
+  EXPECT_EQ(sha256File(d / "abc"), sha256Hex("abc"));
+  EXPECT_THROW(sha256File(d / "absent"), InputError);
 }
 
 TEST(HtmlReport, Base64AndTheMarkdownSubset) {
@@ -175,7 +175,7 @@ TEST(HtmlReport, Base64AndTheMarkdownSubset) {
   EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
   TempDir d;
   writeFile(d / "a.png", "PNGDATA");
-  const std::string h = markdown_to_html("# T\n\n| a | b \\| c |\n|---|---|\n| 1 | **2** |\n\n- `x<y`\n\n"
+  const std::string h = markdownToHtml("# T\n\n| a | b \\| c |\n|---|---|\n| 1 | **2** |\n\n- `x<y`\n\n"
                                          "![pic](a.png)\n![gone](nope.png)\n", d, "t");
   EXPECT_NE(h.find("<h1>T</h1>"), std::string::npos);
   EXPECT_NE(h.find("<tr><th>a</th><th>b | c</th></tr>"), std::string::npos) << h;

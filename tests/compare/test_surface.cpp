@@ -17,13 +17,13 @@ using namespace overmps::compare::testing;
 
 TEST(SurfaceDistance, ParallelPlanesPointOneApart) {
   TempDir d;
-  write_plane(d / "plane.vtk", 0.5, 0.0, 3.22, 0.0, 1.0, 40);
-  auto pd = read_surface(d / "plane.vtk");
+  writePlane(d / "plane.vtk", 0.5, 0.0, 3.22, 0.0, 1.0, 40);
+  auto pd = readSurface(d / "plane.vtk");
   SurfaceDistance sd(pd);
   std::vector<double> dist;
   for (int i = 0; i < 30; ++i)
     for (int j = 0; j < 10; ++j) dist.push_back(sd.distance({0.05 + 0.1 * i, 0.05 + 0.1 * j, 0.6}));
-  auto st = distance_stats(dist);
+  auto st = distanceStats(dist);
   EXPECT_EQ(st.count, 300u);
   EXPECT_NEAR(st.mean, 0.1, 1e-9);
   EXPECT_NEAR(st.p95, 0.1, 1e-9);
@@ -32,8 +32,8 @@ TEST(SurfaceDistance, ParallelPlanesPointOneApart) {
 
 TEST(SurfaceDistance, ConcentricSpheresVtp) {
   TempDir d;
-  write_sphere(d / "s.vtp", {1, 0.5, 0.5}, 0.3, 48);
-  SurfaceDistance sd(read_surface(d / "s.vtp"));
+  writeSphere(d / "s.vtp", {1, 0.5, 0.5}, 0.3, 48);
+  SurfaceDistance sd(readSurface(d / "s.vtp"));
   std::vector<double> dist;
   const double pi = std::acos(-1.0);
   for (int k = 1; k < 12; ++k)
@@ -43,7 +43,7 @@ TEST(SurfaceDistance, ConcentricSpheresVtp) {
       dist.push_back(sd.distance({1 + r * std::sin(th) * std::cos(ph), 0.5 + r * std::sin(th) * std::sin(ph),
                                   0.5 + r * std::cos(th)}));
     }
-  auto st = distance_stats(dist);
+  auto st = distanceStats(dist);
   // the polygonal sphere lies inside the true one by at most r (1 - cos(pi/48)) ~ 6.4e-4
   EXPECT_NEAR(st.mean, 0.1, 1e-3);
   EXPECT_NEAR(st.max, 0.1, 1e-3);
@@ -53,11 +53,11 @@ TEST(SurfaceDistance, ConcentricSpheresVtp) {
 TEST(SurfaceDistance, PercentileInterpolates) {
   std::vector<double> d;
   for (int i = 0; i <= 100; ++i) d.push_back(i);  // 0..100
-  auto st = distance_stats(d);
+  auto st = distanceStats(d);
   EXPECT_DOUBLE_EQ(st.p95, 95.0);
   EXPECT_DOUBLE_EQ(st.mean, 50.0);
   EXPECT_DOUBLE_EQ(st.max, 100.0);
-  EXPECT_EQ(distance_stats({}).count, 0u);
+  EXPECT_EQ(distanceStats({}).count, 0u);
 }
 
 TEST(DepthMap, ParticlesGiveVolumePerArea) {
@@ -72,7 +72,7 @@ TEST(DepthMap, ParticlesGiveVolumePerArea) {
         pos.push_back({0.025 + 0.05 * i, 0.025 + 0.05 * j, 0.025 + 0.05 * k});
         spc.push_back(0.05);
       }
-  auto m = depth_from_particles(g, pos, spc);
+  auto m = depthFromParticles(g, pos, spc);
   ASSERT_EQ(g.nx(), 2);
   EXPECT_NEAR(m.at(0, 0), 0.2, 1e-12);
   EXPECT_NEAR(m.at(1, 0), 0.0, 1e-12);
@@ -83,7 +83,7 @@ TEST(DepthMap, ParticleFootprintIsSharedByArea) {
   // one particle of spacing 0.1 centred on the corner of four 0.1 cells: a quarter each
   DepthGrid g;
   g.x0 = 0; g.x1 = 0.4; g.y0 = 0; g.y1 = 0.4; g.cell = 0.1;
-  auto m = depth_from_particles(g, {{0.2, 0.2, 0.05}}, {0.1});
+  auto m = depthFromParticles(g, {{0.2, 0.2, 0.05}}, {0.1});
   const double q = 0.1 * 0.1 * 0.1 / 4 / (0.1 * 0.1);
   EXPECT_NEAR(m.at(1, 1), q, 1e-12);
   EXPECT_NEAR(m.at(2, 2), q, 1e-12);
@@ -101,7 +101,7 @@ TEST(DepthMap, ParticleFootprintIsSharedByArea) {
       pos.push_back({0.02 + 0.04 * i, 0.02 + 0.04 * j, 0.02});
       spc.push_back(0.04);
     }
-  auto u = depth_from_particles(t, pos, spc);
+  auto u = depthFromParticles(t, pos, spc);
   EXPECT_NEAR(u.at(0, 0), 0.04, 1e-12);
   EXPECT_NEAR(u.at(40, 10), 0.04, 1e-12);
   EXPECT_NEAR(u.at(80, 3), 0.04 * (3.2 - 80 * t.dx()) / t.dx(), 1e-12);
@@ -110,11 +110,11 @@ TEST(DepthMap, ParticleFootprintIsSharedByArea) {
 
 TEST(DepthMap, SurfaceDepthPlaneObstacleAndDifference) {
   TempDir d;
-  write_plane(d / "p.vtp", 0.3, -0.1, 3.4, -0.1, 1.1, 35);
-  auto pd = read_surface(d / "p.vtp");
+  writePlane(d / "p.vtp", 0.3, -0.1, 3.4, -0.1, 1.1, 35);
+  auto pd = readSurface(d / "p.vtp");
   DepthGrid g;  // tank footprint, 0.04 cells (last column partial)
   Box box{{0.6635, 0.295, 0}, {0.8245, 0.698, 0.161}};
-  auto m = depth_from_surface(g, pd, {box});
+  auto m = depthFromSurface(g, pd, {box});
   EXPECT_EQ(g.nx(), 81);
   // (VTK stores the points as float: 1e-6 tolerance)
   EXPECT_NEAR(m.at(0, 0), 0.3, 1e-6);   // one crossing: wet from the floor
@@ -122,13 +122,13 @@ TEST(DepthMap, SurfaceDepthPlaneObstacleAndDifference) {
   int i = static_cast<int>(0.74 / g.dx()), j = static_cast<int>(0.5 / g.dy());
   EXPECT_NEAR(m.at(i, j), 0.3 - 0.161, 1e-6);  // over the box: from its top
   // legacy .vtk plane at 0.5 against a flat map of 0.45: mean |difference| = 0.05
-  write_plane(d / "q.vtk", 0.5, -0.1, 3.4, -0.1, 1.1, 17);
-  auto a = depth_from_surface(g, read_surface(d / "q.vtk"), {});
+  writePlane(d / "q.vtk", 0.5, -0.1, 3.4, -0.1, 1.1, 17);
+  auto a = depthFromSurface(g, readSurface(d / "q.vtk"), {});
   EXPECT_NEAR(a.at(40, 12), 0.5, 1e-6);
   DepthMap flat = a;
   for (auto& h : flat.h) h = 0.45;
   auto diff = difference(a, flat);
-  auto ds = diff_stats(diff);
+  auto ds = diffStats(diff);
   EXPECT_NEAR(ds.mean_abs, 0.05, 1e-6);
   EXPECT_EQ(ds.cells, 81u * 25u);
 }
@@ -137,9 +137,9 @@ TEST(DepthMap, TwoLayersAreOneWetLayer) {
   TempDir d;
   // one polydata holding two planes z = 0.3 and z = 0.5: two crossings, the floor is dry,
   // the wet layer is [0.3, 0.5]
-  write_plane(d / "a.vtk", 0.3, 0, 1, 0, 1, 4);
-  write_plane(d / "b.vtk", 0.5, 0, 1, 0, 1, 4);
-  auto pa = read_surface(d / "a.vtk"), pb = read_surface(d / "b.vtk");
+  writePlane(d / "a.vtk", 0.3, 0, 1, 0, 1, 4);
+  writePlane(d / "b.vtk", 0.5, 0, 1, 0, 1, 4);
+  auto pa = readSurface(d / "a.vtk"), pb = readSurface(d / "b.vtk");
   vtkNew<vtkPolyData> both;
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> cells;
@@ -156,6 +156,6 @@ TEST(DepthMap, TwoLayersAreOneWetLayer) {
   both->SetPolys(cells);
   DepthGrid g;
   g.x1 = 1; g.y1 = 1; g.cell = 0.25;
-  auto m = depth_from_surface(g, both, {});
+  auto m = depthFromSurface(g, both, {});
   EXPECT_NEAR(m.at(1, 2), 0.2, 1e-6);
 }
