@@ -90,7 +90,8 @@ static void PpeSolve(benchmark::State& st) {
   const double dt = blockScene(st.range(0)).max_dt;
   std::vector<double> src(p.size(), 0.0);
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fluid && p.pos[i].z() < l.spacing()) src[i] = 0.99 * 1000.0 / dt * (-9.8 * 1e-3 / l.spacing());
+    if (p.kind[i] == Kind::Fluid && p.pos[i].z() < l.spacing())
+      src[i] = 0.99 * 1000.0 / dt * (-9.8 * 1e-3 / l.spacing());
   PpeProblem pb{p, l.neighbors(), l.constants(), dt, 1000.0, unknown, src};
   LaplacianPpe ppe(4.5e-10, 1e-6, 5000, double(st.range(1)), Numerics{}.ppe_coarse_size);
   int iterations = 0;

@@ -8,14 +8,14 @@
 #include <iostream>
 #include <sstream>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "BuildInfo.hpp"
 #include "comparison.hpp"
+#include "criteria.hpp"
 #include "experiment_reader.hpp"
 #include "html_report.hpp"
-#include "criteria.hpp"
 #include "input_error.hpp"
 #include "report_writer.hpp"
 #include "text_table.hpp"
@@ -93,15 +93,19 @@ int main(int argc, char** argv) {
     if (fs::is_regular_file(vdir / "views.json")) {
       std::ifstream vin(vdir / "views.json");
       nlohmann::json v = nlohmann::json::parse(vin, nullptr, false);
-      if (v.is_discarded() || !v.contains("views")) throw InputError(vdir / "views.json", "not a views.json of tools/paraview-views");
-      metrics["views"] = {{"dir", fs::relative(fs::absolute(vdir), fs::absolute(opt.out)).string()}, {"views", v["views"]}};
+      if (v.is_discarded() || !v.contains("views"))
+        throw InputError(vdir / "views.json", "not a views.json of tools/paraview-views");
+      metrics["views"] = {{"dir", fs::relative(fs::absolute(vdir), fs::absolute(opt.out)).string()},
+                          {"views", v["views"]}};
     } else if (!views.empty()) {
       throw InputError(vdir / "views.json", "not found (--views)");
     }
     if (!criteria_file.empty()) {
       nlohmann::json cj = nlohmann::json::array();
       for (const auto& r : results)
-        cj.push_back({{"name", r.name}, {"pass", r.pass}, {"value", r.value ? nlohmann::json(*r.value) : nullptr},
+        cj.push_back({{"name", r.name},
+                      {"pass", r.pass},
+                      {"value", r.value ? nlohmann::json(*r.value) : nullptr},
                       {"message", r.message}});
       metrics["criteria"] = {{"file", criteria_file}, {"results", cj}};
     }
@@ -116,8 +120,7 @@ int main(int argc, char** argv) {
       ++failed;
       std::cout << "FAIL " << r.name << ": " << r.message << "\n";
     }
-    if (!results.empty())
-      std::cout << "criteria: " << results.size() - failed << " passed, " << failed << " failed\n";
+    if (!results.empty()) std::cout << "criteria: " << results.size() - failed << " passed, " << failed << " failed\n";
     return failed ? 1 : 0;
   } catch (const InputError& e) {
     std::cerr << "overmps-compare: " << e.what() << "\n";

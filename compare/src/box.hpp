@@ -16,9 +16,7 @@ struct Box {
     return true;
   }
   /// Same test in the x-y plane only.
-  bool containsXy(double x, double y) const {
-    return x >= min[0] && x <= max[0] && y >= min[1] && y <= max[1];
-  }
+  bool containsXy(double x, double y) const { return x >= min[0] && x <= max[0] && y >= min[1] && y <= max[1]; }
 };
 
 }  // namespace overmps::compare

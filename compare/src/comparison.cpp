@@ -32,30 +32,44 @@ bool probeName(const std::string& n, char c) {
 
 json pressureJson(const TimeSeries& s, const MetricParams& mp) {
   auto st = pressureStats(s, mp);
-  return {{"peak", num(st.peak)}, {"peak_time", num(st.peak_time)}, {"onset_time", optNum(st.onset_time)},
-          {"peak_box", num(st.peak_box)}, {"peak_box_time", num(st.peak_box_time)},
+  return {{"peak", num(st.peak)},
+          {"peak_time", num(st.peak_time)},
+          {"onset_time", optNum(st.onset_time)},
+          {"peak_box", num(st.peak_box)},
+          {"peak_box_time", num(st.peak_box_time)},
           {"raw_over_box", optNum(st.raw_over_box)},
-          {"t_begin", num(s.tBegin())}, {"t_end", num(s.tEnd())}};
+          {"t_begin", num(s.tBegin())},
+          {"t_end", num(s.tEnd())}};
 }
 json pressureCmpJson(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
   auto c = comparePressure(s, r, mp);
-  return {{"peak_rel_error", num(c.peak_rel_error)}, {"peak_ratio", num(c.peak_ratio)},
-          {"peak_time_error", num(c.peak_time_error)}, {"onset_time_error", optNum(c.onset_time_error)},
-          {"peak_box_rel_error", num(c.peak_box_rel_error)}, {"peak_box_ratio", num(c.peak_box_ratio)},
-          {"window_rms_error", optNum(c.window_rms_error)}, {"window_mae", optNum(c.window_mae)},
-          {"window_begin", optNum(c.window_begin)}, {"window_end", optNum(c.window_end)},
+  return {{"peak_rel_error", num(c.peak_rel_error)},
+          {"peak_ratio", num(c.peak_ratio)},
+          {"peak_time_error", num(c.peak_time_error)},
+          {"onset_time_error", optNum(c.onset_time_error)},
+          {"peak_box_rel_error", num(c.peak_box_rel_error)},
+          {"peak_box_ratio", num(c.peak_box_ratio)},
+          {"window_rms_error", optNum(c.window_rms_error)},
+          {"window_mae", optNum(c.window_mae)},
+          {"window_begin", optNum(c.window_begin)},
+          {"window_end", optNum(c.window_end)},
           {"window_samples", c.window_samples}};
 }
 json heightJson(const TimeSeries& s, const MetricParams& mp) {
   auto st = heightStats(s, mp);
-  return {{"initial", num(st.initial)}, {"max", num(st.max)}, {"max_time", num(st.max_time)},
-          {"arrival_time", optNum(st.arrival_time)}, {"t_begin", num(s.tBegin())}, {"t_end", num(s.tEnd())}};
+  return {{"initial", num(st.initial)},   {"max", num(st.max)},
+          {"max_time", num(st.max_time)}, {"arrival_time", optNum(st.arrival_time)},
+          {"t_begin", num(s.tBegin())},   {"t_end", num(s.tEnd())}};
 }
 json heightCmpJson(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
   auto c = compareHeight(s, r, mp);
-  return {{"nmae", optNum(c.nmae)}, {"arrival_time_error", optNum(c.arrival_time_error)},
-          {"max_rel_error", num(c.max_rel_error)}, {"max_time_error", num(c.max_time_error)},
-          {"t_begin", num(c.t_begin)}, {"t_end", num(c.t_end)}, {"samples", c.samples}};
+  return {{"nmae", optNum(c.nmae)},
+          {"arrival_time_error", optNum(c.arrival_time_error)},
+          {"max_rel_error", num(c.max_rel_error)},
+          {"max_time_error", num(c.max_time_error)},
+          {"t_begin", num(c.t_begin)},
+          {"t_end", num(c.t_end)},
+          {"samples", c.samples}};
 }
 json distJson(const DistanceStats& d) {
   if (d.count == 0) return {{"count", 0}, {"mean", nullptr}, {"p95", nullptr}, {"max", nullptr}};
@@ -70,9 +84,8 @@ json volumeJson(const json& j) {
 }
 
 /// Probe signals of one source compared to the references that have the same probe.
-json probeBlock(const std::map<std::string, TimeSeries>& sig,
-                 const std::map<std::string, TimeSeries>* exp,
-                 const std::map<std::string, TimeSeries>* vof, const MetricParams& mp) {
+json probeBlock(const std::map<std::string, TimeSeries>& sig, const std::map<std::string, TimeSeries>* exp,
+                const std::map<std::string, TimeSeries>* vof, const MetricParams& mp) {
   json out = json::object();
   for (const auto& [name, s] : sig) {
     if (s.empty()) continue;
@@ -99,7 +112,10 @@ DepthGrid gridFor(const RunInfo& info, double cell) {
   if (j.contains("scene") && j["scene"].is_object() && j["scene"].contains("geometry") &&
       j["scene"]["geometry"].is_object() && j["scene"]["geometry"].contains("tank"))
     if (auto b = boxFromJson(j["scene"]["geometry"]["tank"])) {
-      g.x0 = b->min[0]; g.y0 = b->min[1]; g.x1 = b->max[0]; g.y1 = b->max[1];
+      g.x0 = b->min[0];
+      g.y0 = b->min[1];
+      g.x1 = b->max[0];
+      g.y1 = b->max[1];
     }
   return g;
 }
@@ -172,8 +188,8 @@ void Comparison::load() {
   }
   if (opt_.vof) vof_ = readVofCase(*opt_.vof);
   for (const auto& spec : opt_.more_vof) {
-    std::string label = spec.label.empty() ? "VOF-" + fs::absolute(spec.dir).lexically_normal().filename().string()
-                                           : spec.label;
+    std::string label =
+        spec.label.empty() ? "VOF-" + fs::absolute(spec.dir).lexically_normal().filename().string() : spec.label;
     std::string base = label;
     for (int k = 2; vof_more_.count(label) || label == "VOF"; ++k) label = base + "-" + std::to_string(k);
     vof_more_.emplace(label, readVofCase(spec.dir));
@@ -183,9 +199,10 @@ void Comparison::load() {
       exp_ = readExperiment(*opt_.exp);
       exp_sha256_ = sha256File(*opt_.exp);
       if (exp_sha256_ != kExperimentSha256)
-        spdlog::warn("experiment file {}: sha256 {} differs from the SPHERIC Test 2 series this tool was validated "
-                     "with ({}); it is compared all the same",
-                     opt_.exp->string(), exp_sha256_, kExperimentSha256);
+        spdlog::warn(
+            "experiment file {}: sha256 {} differs from the SPHERIC Test 2 series this tool was validated "
+            "with ({}); it is compared all the same",
+            opt_.exp->string(), exp_sha256_, kExperimentSha256);
     } else {
       spdlog::warn("experiment file {} not found: comparing against VOF only", opt_.exp->string());
     }
@@ -197,23 +214,34 @@ const json& Comparison::compute() {
   json m;
   m["tool"] = "overmps-compare";
   if (!opt_.provenance.is_null()) m["provenance"] = opt_.provenance;
-  m["params"] = {{"clock_dt", mp.clock_dt}, {"onset_level", mp.onset_level},
-                 {"window_before", mp.window_before}, {"window_after", mp.window_after},
-                 {"arrival_rise", mp.arrival_rise}, {"depth_cell", opt_.depth_cell},
+  m["params"] = {{"clock_dt", mp.clock_dt},
+                 {"onset_level", mp.onset_level},
+                 {"window_before", mp.window_before},
+                 {"window_after", mp.window_after},
+                 {"arrival_rise", mp.arrival_rise},
+                 {"depth_cell", opt_.depth_cell},
                  {"surface_times", opt_.surface_times}};
   json in;
-  if (!opt_.exp) in["experiment"] = {{"available", false}, {"note", "--exp not given and OVERMPS_EXP_DATA not set"}};
-  else if (!exp_) in["experiment"] = {{"available", false}, {"file", opt_.exp->string()}, {"note", "file not found"}};
-  else in["experiment"] = {{"available", true}, {"file", opt_.exp->string()},
-                           {"sha256", exp_sha256_}, {"expected_sha256", kExperimentSha256},
-                           {"sha256_matches", exp_sha256_ == kExperimentSha256},
-                           {"note", "columns labelled H1 and H3 swapped on reading (true H1 at x=0.496)"}};
+  if (!opt_.exp)
+    in["experiment"] = {{"available", false}, {"note", "--exp not given and OVERMPS_EXP_DATA not set"}};
+  else if (!exp_)
+    in["experiment"] = {{"available", false}, {"file", opt_.exp->string()}, {"note", "file not found"}};
+  else
+    in["experiment"] = {{"available", true},
+                        {"file", opt_.exp->string()},
+                        {"sha256", exp_sha256_},
+                        {"expected_sha256", kExperimentSha256},
+                        {"sha256_matches", exp_sha256_ == kExperimentSha256},
+                        {"note", "columns labelled H1 and H3 swapped on reading (true H1 at x=0.496)"}};
   in["experiment"]["source"] = kExperimentSource;
-  if (!opt_.vof) in["vof"] = {{"available", false}, {"note", "--vof not given"}};
-  else in["vof"] = {{"available", true}, {"dir", vof_->dir.string()}, {"missing", vof_->missing}};
+  if (!opt_.vof)
+    in["vof"] = {{"available", false}, {"note", "--vof not given"}};
+  else
+    in["vof"] = {{"available", true}, {"dir", vof_->dir.string()}, {"missing", vof_->missing}};
   for (const auto& [label, c] : vof_more_) in["vof_runs"][label] = {{"dir", c.dir.string()}, {"missing", c.missing}};
   in["runs"] = json::array();
-  for (const auto& r : runs_) in["runs"].push_back({{"label", r.label}, {"dir", r.dir.string()}, {"missing", r.missing}});
+  for (const auto& r : runs_)
+    in["runs"].push_back({{"label", r.label}, {"dir", r.dir.string()}, {"missing", r.missing}});
   m["inputs"] = in;
 
   const std::map<std::string, TimeSeries>* exp = exp_ ? &*exp_ : nullptr;
@@ -226,8 +254,7 @@ const json& Comparison::compute() {
   }
   if (exp) {
     json e = json::object();
-    for (const auto& [name, s] : *exp)
-      e[name] = isPressureProbe(name) ? pressureJson(s, mp) : heightJson(s, mp);
+    for (const auto& [name, s] : *exp) e[name] = isPressureProbe(name) ? pressureJson(s, mp) : heightJson(s, mp);
     m["experiment"] = e;
   }
   if (vof_) m["vof"] = vofJson(*vof_, exp, mp);
@@ -270,7 +297,9 @@ void Comparison::surfaceMetrics(MpsRun& run, json& out) {
     j["frame_time"] = fr.time;
     j["frame_file"] = fs::relative(fr.file, run.dir).string();
     // A run that wrote fluid only (scene output.vtk_types) may have left out the type array.
-    const json& types = run.info.raw.contains("scene") ? run.info.raw["scene"].value("output", json::object()).value("vtk_types", json()) : json();
+    const json& types = run.info.raw.contains("scene")
+                            ? run.info.raw["scene"].value("output", json::object()).value("vtk_types", json())
+                            : json();
     ParticleFrame f = readVtu(fr.file, types == json::array({"fluid"}));
     const Box* ov = run.info.overlap_region ? &*run.info.overlap_region : nullptr;
     auto mask = compositeFluidMask(f, ov);
@@ -297,7 +326,8 @@ void Comparison::surfaceMetrics(MpsRun& run, json& out) {
       if (f.type[i] != 0 || f.free_surface[i] != 1) continue;
       bool in_ov = ov && ov->contains(f.position[i]);
       if (mask[i]) whole.push_back(c.dist->distance(f.position[i]));
-      if (in_ov && (!any_fine || f.level[i] == 1)) inside.push_back(mask[i] ? whole.back() : c.dist->distance(f.position[i]));
+      if (in_ov && (!any_fine || f.level[i] == 1))
+        inside.push_back(mask[i] ? whole.back() : c.dist->distance(f.position[i]));
     }
     j["whole"] = distJson(distanceStats(whole));
     if (ov) j["overlap"] = distJson(distanceStats(inside));
@@ -315,12 +345,12 @@ void Comparison::surfaceMetrics(MpsRun& run, json& out) {
           pos.push_back(f.position[i]);
           spc.push_back(f.level[i] == 1 ? sf : sc);
         }
-      DepthSet d{timeKey(t), run.label, depthFromParticles(g, pos, spc),
-                 depthFromSurface(g, c.pd, run.info.obstacles), {}};
+      DepthSet d{
+          timeKey(t), run.label, depthFromParticles(g, pos, spc), depthFromSurface(g, c.pd, run.info.obstacles), {}};
       d.diff = difference(d.mps, d.vof);
       auto ds = diffStats(d.diff);
-      j["depth"] = {{"cell", g.cell}, {"mean_abs_diff", ds.mean_abs}, {"max_abs_diff", ds.max_abs},
-                    {"cells", ds.cells}, {"mps_volume", volume(d.mps)}, {"vof_volume", volume(d.vof)}};
+      j["depth"] = {{"cell", g.cell},    {"mean_abs_diff", ds.mean_abs}, {"max_abs_diff", ds.max_abs},
+                    {"cells", ds.cells}, {"mps_volume", volume(d.mps)},  {"vof_volume", volume(d.vof)}};
       depth_.push_back(std::move(d));
     }
     out[timeKey(t)] = j;
@@ -347,18 +377,22 @@ void Comparison::plot() {
     for (const auto& [n, s] : vof_->pressure) names.insert(n);
     for (const auto& [n, s] : vof_->height) names.insert(n);
   }
-  if (exp_) for (const auto& [n, s] : *exp_) names.insert(n);
+  if (exp_)
+    for (const auto& [n, s] : *exp_) names.insert(n);
   double tmax = 0;
   for (const auto& r : runs_)
-    for (const auto& [n, s] : r.probes) if (!s.empty()) tmax = std::max(tmax, s.tEnd());
-  if (tmax <= 0 && vof_) for (const auto& [n, s] : vof_->pressure) if (!s.empty()) tmax = std::max(tmax, s.tEnd());
+    for (const auto& [n, s] : r.probes)
+      if (!s.empty()) tmax = std::max(tmax, s.tEnd());
+  if (tmax <= 0 && vof_)
+    for (const auto& [n, s] : vof_->pressure)
+      if (!s.empty()) tmax = std::max(tmax, s.tEnd());
   if (tmax <= 0) tmax = 8;
   for (const std::string name : {"P1", "H2"}) {
     auto s = collect(name);
     bool p = name[0] == 'P';
     plots_.push_back({p ? "pressure" : "height", name + " time history",
                       "plots/" + gp.timeHistory(name, name + (p ? " pressure" : " water height"),
-                                                 p ? "p [Pa]" : "h [m]", s, std::make_pair(0.0, tmax))});
+                                                p ? "p [Pa]" : "h [m]", s, std::make_pair(0.0, tmax))});
     if (p)
       plots_.push_back({"pressure", "P1 impact (0.3-0.7 s)",
                         "plots/" + gp.timeHistory("P1_impact", "P1 impact", "p [Pa]", s, std::make_pair(0.3, 0.7))});
@@ -368,13 +402,18 @@ void Comparison::plot() {
     bool p = isPressureProbe(n);
     plots_.push_back({p ? "pressure" : "height", n + " time history",
                       "plots/" + gp.timeHistory(n, n + (p ? " pressure" : " water height"), p ? "p [Pa]" : "h [m]",
-                                                 collect(n), std::make_pair(0.0, tmax))});
+                                                collect(n), std::make_pair(0.0, tmax))});
   }
   for (const auto& d : depth_) {
     std::string base = "depth_" + GnuplotPlotter::safe(d.label) + "_t" + d.key;
-    plots_.push_back({"depth", d.label + " depth t=" + d.key, "plots/" + gp.depthMap(base + "_mps", d.label + ": MPS depth h(x,y), t = " + d.key + " s", d.mps, false)});
-    plots_.push_back({"depth", "VOF depth t=" + d.key, "plots/" + gp.depthMap(base + "_vof", "VOF depth h(x,y), t = " + d.key + " s", d.vof, false)});
-    plots_.push_back({"depth", d.label + " - VOF t=" + d.key, "plots/" + gp.depthMap(base + "_diff", d.label + " - VOF depth difference, t = " + d.key + " s", d.diff, true)});
+    plots_.push_back(
+        {"depth", d.label + " depth t=" + d.key,
+         "plots/" + gp.depthMap(base + "_mps", d.label + ": MPS depth h(x,y), t = " + d.key + " s", d.mps, false)});
+    plots_.push_back({"depth", "VOF depth t=" + d.key,
+                      "plots/" + gp.depthMap(base + "_vof", "VOF depth h(x,y), t = " + d.key + " s", d.vof, false)});
+    plots_.push_back({"depth", d.label + " - VOF t=" + d.key,
+                      "plots/" + gp.depthMap(base + "_diff", d.label + " - VOF depth difference, t = " + d.key + " s",
+                                             d.diff, true)});
   }
   auto pts = [&](const char* probe, const char* metric) {
     std::vector<GnuplotPlotter::Point> v;

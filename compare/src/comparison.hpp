@@ -32,7 +32,7 @@ MpsRunSpec parseMpsSpec(const std::string& arg);
 struct CompareOptions {
   std::vector<MpsRunSpec> mps;
   std::optional<std::filesystem::path> vof;  ///< the VOF reference (vs_vof)
-  std::vector<MpsRunSpec> more_vof;           ///< further VOF cases: vs the experiment only
+  std::vector<MpsRunSpec> more_vof;          ///< further VOF cases: vs the experiment only
   std::optional<std::filesystem::path> exp;
   std::filesystem::path out;
   std::vector<double> surface_times{0.56};
@@ -54,7 +54,7 @@ struct MpsRun {
 struct PlotRef {
   std::string section;  ///< "pressure", "height", "depth", "runtime"
   std::string title;
-  std::string file;     ///< relative to the report directory
+  std::string file;  ///< relative to the report directory
 };
 
 class Comparison {

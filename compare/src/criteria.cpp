@@ -35,8 +35,7 @@ std::vector<Criterion> readCriteria(const std::filesystem::path& file) {
     if (!it->first.IsScalar()) throw InputError(file, "key must be a metric path", c.line);
     c.path = it->first.as<std::string>();
     const YAML::Node& b = it->second;
-    if (!b.IsMap())
-      throw InputError(file, "key `" + c.path + "`: bounds must be a map like {max: 0.5}", c.line);
+    if (!b.IsMap()) throw InputError(file, "key `" + c.path + "`: bounds must be a map like {max: 0.5}", c.line);
     for (auto jt = b.begin(); jt != b.end(); ++jt) {
       std::string k = jt->first.as<std::string>();
       long l = jt->first.Mark().line + 1;
@@ -50,15 +49,13 @@ std::vector<Criterion> readCriteria(const std::filesystem::path& file) {
       }
       (k == "min" ? c.min : c.max) = v;
     }
-    if (!c.min && !c.max)
-      throw InputError(file, "key `" + c.path + "`: give min and/or max", c.line);
+    if (!c.min && !c.max) throw InputError(file, "key `" + c.path + "`: give min and/or max", c.line);
     out.push_back(c);
   }
   return out;
 }
 
-std::vector<CriterionResult> evaluateCriteria(const std::vector<Criterion>& criteria,
-                                               const nlohmann::json& metrics) {
+std::vector<CriterionResult> evaluateCriteria(const std::vector<Criterion>& criteria, const nlohmann::json& metrics) {
   std::vector<CriterionResult> out;
   for (const auto& c : criteria) {
     auto matches = resolvePath(metrics, c.path);

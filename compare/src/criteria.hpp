@@ -25,7 +25,7 @@ struct Criterion {
 std::vector<Criterion> readCriteria(const std::filesystem::path& file);
 
 struct CriterionResult {
-  std::string name;             ///< concrete metric path
+  std::string name;  ///< concrete metric path
   bool pass = false;
   std::optional<double> value;  ///< empty if missing or not a number
   std::string message;          ///< e.g. "0.62 > max 0.5", "no such metric"
@@ -33,7 +33,6 @@ struct CriterionResult {
 
 /// One result per concrete metric named (a `*` expands); one failing result for a criterion
 /// that names nothing.
-std::vector<CriterionResult> evaluateCriteria(const std::vector<Criterion>& criteria,
-                                               const nlohmann::json& metrics);
+std::vector<CriterionResult> evaluateCriteria(const std::vector<Criterion>& criteria, const nlohmann::json& metrics);
 
 }  // namespace overmps::compare

@@ -12,8 +12,7 @@ namespace overmps::compare {
 int DepthGrid::nx() const { return std::max(1, static_cast<int>(std::lround((x1 - x0) / cell))); }
 int DepthGrid::ny() const { return std::max(1, static_cast<int>(std::lround((y1 - y0) / cell))); }
 
-DepthMap depthFromParticles(const DepthGrid& g, const std::vector<Vec3>& pos,
-                              const std::vector<double>& spacing) {
+DepthMap depthFromParticles(const DepthGrid& g, const std::vector<Vec3>& pos, const std::vector<double>& spacing) {
   const int nx = g.nx(), ny = g.ny();
   DepthMap m{g, std::vector<double>(static_cast<std::size_t>(nx * ny), 0.0)};
   for (std::size_t k = 0; k < pos.size(); ++k) {
@@ -43,8 +42,7 @@ DepthMap depthFromParticles(const DepthGrid& g, const std::vector<Vec3>& pos,
   return m;
 }
 
-DepthMap depthFromSurface(const DepthGrid& g, vtkPolyData* surface,
-                            const std::vector<Box>& obstacles, int sub) {
+DepthMap depthFromSurface(const DepthGrid& g, vtkPolyData* surface, const std::vector<Box>& obstacles, int sub) {
   const int nx = g.nx(), ny = g.ny();
   // The sample lines: sub x sub per cell, at sub-cell centres, nudged off the lattice.
   const int lx = nx * sub, ly = ny * sub;

@@ -35,16 +35,14 @@ struct DepthMap {
 /// in proportion to the overlap area: h(cell) = sum_p s_p^3 * A(footprint_p and cell) / s_p^2
 /// / area(cell). (Area weighting avoids the aliasing of plain counting when the cell is close
 /// to the spacing.) Footprint parts outside the grid are dropped.
-DepthMap depthFromParticles(const DepthGrid& g, const std::vector<Vec3>& pos,
-                              const std::vector<double>& spacing);
+DepthMap depthFromParticles(const DepthGrid& g, const std::vector<Vec3>& pos, const std::vector<double>& spacing);
 
 /// Isosurface depth: per cell, `sub` x `sub` vertical lines; along each, the crossings z_1 <
 /// ... < z_m with the (triangulated) surface split the line into wet and dry parts, the top
 /// (above every crossing) being dry: wet = [z_{m-1}, z_m], [z_{m-3}, z_{m-2}], ... and, when m
 /// is odd, [floor, z_1]. floor = 0, or the top of an obstacle whose x-y footprint holds the
 /// line; wet parts below the floor are cut. h(cell) = mean over the lines of the wet length.
-DepthMap depthFromSurface(const DepthGrid& g, vtkPolyData* surface,
-                            const std::vector<Box>& obstacles, int sub = 4);
+DepthMap depthFromSurface(const DepthGrid& g, vtkPolyData* surface, const std::vector<Box>& obstacles, int sub = 4);
 
 /// a - b cell by cell (NaN where either is NaN); grids must be equal.
 DepthMap difference(const DepthMap& a, const DepthMap& b);

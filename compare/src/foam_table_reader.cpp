@@ -26,15 +26,15 @@ FoamTable readFoamTable(const std::filesystem::path& file) {
     std::vector<double> row;
     for (const auto& f : splitWs(l)) row.push_back(parseNumber(f, file, ln));
     if (!t.rows.empty() && row.size() != t.rows.front().size())
-      throw InputError(file, "expected " + std::to_string(t.rows.front().size()) +
-                                 " columns, found " + std::to_string(row.size()), ln);
+      throw InputError(
+          file, "expected " + std::to_string(t.rows.front().size()) + " columns, found " + std::to_string(row.size()),
+          ln);
     t.rows.push_back(std::move(row));
   }
   return t;
 }
 
-std::vector<std::pair<double, std::filesystem::path>> timeDirectories(
-    const std::filesystem::path& dir) {
+std::vector<std::pair<double, std::filesystem::path>> timeDirectories(const std::filesystem::path& dir) {
   std::vector<std::pair<double, std::filesystem::path>> out;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) return out;
@@ -51,7 +51,7 @@ std::vector<std::pair<double, std::filesystem::path>> timeDirectories(
 }
 
 FoamTable readMergedFoamTable(const std::filesystem::path& dir, const std::string& file_name,
-                                 std::vector<std::filesystem::path>* used) {
+                              std::vector<std::filesystem::path>* used) {
   std::vector<FoamTable> parts;
   for (const auto& [t0, d] : timeDirectories(dir)) {
     auto f = d / file_name;
@@ -65,7 +65,10 @@ FoamTable readMergedFoamTable(const std::filesystem::path& dir, const std::strin
     // first time of the next non-empty directory: the limit of this one
     double limit = 1e300;
     for (std::size_t m = k + 1; m < parts.size(); ++m)
-      if (!parts[m].rows.empty()) { limit = parts[m].rows.front().front(); break; }
+      if (!parts[m].rows.empty()) {
+        limit = parts[m].rows.front().front();
+        break;
+      }
     for (auto& r : parts[k].rows) {
       if (r.front() >= limit) break;
       if (!out.rows.empty() && r.size() != out.rows.front().size()) continue;

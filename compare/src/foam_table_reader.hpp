@@ -12,8 +12,8 @@
 namespace overmps::compare {
 
 struct FoamTable {
-  std::vector<std::string> comments;       ///< the '#' lines, as read
-  std::vector<std::vector<double>> rows;   ///< first column is time
+  std::vector<std::string> comments;      ///< the '#' lines, as read
+  std::vector<std::vector<double>> rows;  ///< first column is time
 };
 
 /// Reads one file. Throws InputError on a non-number or a row whose length differs from the
@@ -21,14 +21,13 @@ struct FoamTable {
 FoamTable readFoamTable(const std::filesystem::path& file);
 
 /// Sub-directories of `dir` whose names are numbers (start times), sorted by that number.
-std::vector<std::pair<double, std::filesystem::path>> timeDirectories(
-    const std::filesystem::path& dir);
+std::vector<std::pair<double, std::filesystem::path>> timeDirectories(const std::filesystem::path& dir);
 
 /// Merges `<dir>/<t0>/<file_name>` over every start-time directory t0 holding that file:
 /// rows of an earlier directory with time >= the first time of a later one are dropped.
 /// `used` (optional) receives the files read. An empty table if no directory has the file.
 FoamTable readMergedFoamTable(const std::filesystem::path& dir, const std::string& file_name,
-                                 std::vector<std::filesystem::path>* used = nullptr);
+                              std::vector<std::filesystem::path>* used = nullptr);
 
 /// Probe locations from the header lines `# Probe N (x y z)`, in the order of N.
 std::vector<Vec3> probeLocations(const FoamTable& t);

@@ -50,14 +50,13 @@ std::string GnuplotPlotter::terminal() {
   return term == "pngcairo" ? "pngcairo size 1000,600 font 'Sans,10'" : "png size 1000,600";
 }
 
-std::string GnuplotPlotter::timeHistory(
-    const std::string& name, const std::string& title, const std::string& ylabel,
-    const std::vector<std::pair<std::string, const TimeSeries*>>& series,
-    std::optional<std::pair<double, double>> xrange) {
+std::string GnuplotPlotter::timeHistory(const std::string& name, const std::string& title, const std::string& ylabel,
+                                        const std::vector<std::pair<std::string, const TimeSeries*>>& series,
+                                        std::optional<std::pair<double, double>> xrange) {
   std::ofstream gp(dir_ / (name + ".gp"));
   gp << "set terminal " << terminal() << "\nset termoption noenhanced\nset output " << quote(name + ".png") << "\n";
-  gp << "set title " << quote(title) << " noenhanced\nset xlabel 't [s]'\nset ylabel "
-     << quote(ylabel) << "\nset grid\nset key outside right top noenhanced\n";
+  gp << "set title " << quote(title) << " noenhanced\nset xlabel 't [s]'\nset ylabel " << quote(ylabel)
+     << "\nset grid\nset key outside right top noenhanced\n";
   if (xrange) gp << "set xrange [" << xrange->first << ":" << xrange->second << "]\n";
   std::string plot;
   for (const auto& [label, s] : series) {
@@ -66,7 +65,8 @@ std::string GnuplotPlotter::timeHistory(
     d << "# t value   (" << label << ")\n";
     d.precision(9);
     for (std::size_t i = 0; i < s->size(); ++i) d << s->t[i] << " " << s->v[i] << "\n";
-    plot += (plot.empty() ? "plot " : ", \\\n     ") + quote(dat) + " using 1:2 with lines lw 1.5 title " + quote(label);
+    plot +=
+        (plot.empty() ? "plot " : ", \\\n     ") + quote(dat) + " using 1:2 with lines lw 1.5 title " + quote(label);
   }
   if (plot.empty()) plot = "set label 1 'no data' at graph 0.5,0.5 center\nplot NaN notitle";
   gp << plot << "\n";
@@ -74,8 +74,8 @@ std::string GnuplotPlotter::timeHistory(
   return name + ".png";
 }
 
-std::string GnuplotPlotter::depthMap(const std::string& name, const std::string& title,
-                                      const DepthMap& m, bool symmetric) {
+std::string GnuplotPlotter::depthMap(const std::string& name, const std::string& title, const DepthMap& m,
+                                     bool symmetric) {
   std::string dat = name + ".dat";
   std::ofstream d(dir_ / dat);
   d << "# x_centre y_centre h [m]\n";
@@ -90,11 +90,12 @@ std::string GnuplotPlotter::depthMap(const std::string& name, const std::string&
   }
   if (amax <= 0) amax = 1e-3;
   std::ofstream gp(dir_ / (name + ".gp"));
-  gp << "set terminal " << (terminal().rfind("pngcairo", 0) == 0 ? "pngcairo size 1100,450 font 'Sans,10'" : "png size 1100,450")
+  gp << "set terminal "
+     << (terminal().rfind("pngcairo", 0) == 0 ? "pngcairo size 1100,450 font 'Sans,10'" : "png size 1100,450")
      << "\nset termoption noenhanced\nset output " << quote(name + ".png") << "\n";
   gp << "set title " << quote(title) << " noenhanced\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
-  gp << "set size ratio -1\nset xrange [" << m.grid.x0 << ":" << m.grid.x1 << "]\nset yrange ["
-     << m.grid.y0 << ":" << m.grid.y1 << "]\nset cblabel 'h [m]'\n";
+  gp << "set size ratio -1\nset xrange [" << m.grid.x0 << ":" << m.grid.x1 << "]\nset yrange [" << m.grid.y0 << ":"
+     << m.grid.y1 << "]\nset cblabel 'h [m]'\n";
   if (symmetric)
     gp << "set palette defined (-1 'blue', 0 'white', 1 'red')\nset cbrange [" << -amax << ":" << amax << "]\n";
   else
@@ -104,17 +105,16 @@ std::string GnuplotPlotter::depthMap(const std::string& name, const std::string&
   return name + ".png";
 }
 
-std::string GnuplotPlotter::scatter(const std::string& name, const std::string& title,
-                                    const std::string& xlabel, const std::string& ylabel,
-                                    const std::vector<Point>& pts, bool logx) {
+std::string GnuplotPlotter::scatter(const std::string& name, const std::string& title, const std::string& xlabel,
+                                    const std::string& ylabel, const std::vector<Point>& pts, bool logx) {
   std::string dat = name + ".dat";
   std::ofstream d(dir_ / dat);
   d << "# x y label\n";
   for (const auto& p : pts) d << p.x << " " << p.y << " " << quote(p.label) << "\n";
   std::ofstream gp(dir_ / (name + ".gp"));
   gp << "set terminal " << terminal() << "\nset termoption noenhanced\nset output " << quote(name + ".png") << "\n";
-  gp << "set title " << quote(title) << " noenhanced\nset xlabel " << quote(xlabel)
-     << "\nset ylabel " << quote(ylabel) << "\nset grid\nset offsets graph 0.1, graph 0.25, graph 0.1, graph 0.1\n";
+  gp << "set title " << quote(title) << " noenhanced\nset xlabel " << quote(xlabel) << "\nset ylabel " << quote(ylabel)
+     << "\nset grid\nset offsets graph 0.1, graph 0.25, graph 0.1, graph 0.1\n";
   if (logx) gp << "set logscale x\n";
   const std::string front = name + "-front.dat";
   std::ofstream fd(dir_ / front);
@@ -131,7 +131,8 @@ std::string GnuplotPlotter::scatter(const std::string& name, const std::string& 
 }
 
 std::vector<GnuplotPlotter::Point> GnuplotPlotter::paretoFront(std::vector<Point> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(pts.begin(), pts.end(),
+            [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   std::vector<Point> front;
   double best = INFINITY;
   for (const auto& p : pts)
@@ -147,8 +148,8 @@ bool GnuplotPlotter::render() {
   }
   bool ok = true;
   for (const auto& s : scripts_) {
-    std::string cmd = "cd " + shellQuote(dir_.string()) + " && gnuplot " + shellQuote(s) + " >" +
-                      shellQuote(s + ".log") + " 2>&1";
+    std::string cmd =
+        "cd " + shellQuote(dir_.string()) + " && gnuplot " + shellQuote(s) + " >" + shellQuote(s + ".log") + " 2>&1";
     if (std::system(cmd.c_str()) != 0) {
       ok = false;
       errors_.push_back("gnuplot failed on " + (dir_ / s).string() + " (see " + s + ".log)");

@@ -17,14 +17,12 @@ class GnuplotPlotter {
   explicit GnuplotPlotter(std::filesystem::path dir);
 
   /// Several signals on one axis (one data file each). Returns the PNG file name.
-  std::string timeHistory(const std::string& name, const std::string& title,
-                           const std::string& ylabel,
-                           const std::vector<std::pair<std::string, const TimeSeries*>>& series,
-                           std::optional<std::pair<double, double>> xrange = std::nullopt);
+  std::string timeHistory(const std::string& name, const std::string& title, const std::string& ylabel,
+                          const std::vector<std::pair<std::string, const TimeSeries*>>& series,
+                          std::optional<std::pair<double, double>> xrange = std::nullopt);
 
   /// A depth map (or difference) as an image; `symmetric` centres the colour range on 0.
-  std::string depthMap(const std::string& name, const std::string& title, const DepthMap& m,
-                        bool symmetric);
+  std::string depthMap(const std::string& name, const std::string& title, const DepthMap& m, bool symmetric);
 
   struct Point {
     std::string label;

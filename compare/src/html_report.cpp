@@ -12,11 +12,20 @@ std::string escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -37,19 +46,29 @@ std::string inlineHtml(const std::string& s, const std::filesystem::path& base) 
       i += 2;
     } else if (s[i] == '`') {
       const auto e = s.find('`', i + 1);
-      if (e == std::string::npos) { o += escape(s.substr(i)); break; }
+      if (e == std::string::npos) {
+        o += escape(s.substr(i));
+        break;
+      }
       o += "<code>" + escape(s.substr(i + 1, e - i - 1)) + "</code>";
       i = e + 1;
     } else if (s.compare(i, 2, "**") == 0) {
       const auto e = s.find("**", i + 2);
-      if (e == std::string::npos) { o += escape(s.substr(i)); break; }
+      if (e == std::string::npos) {
+        o += escape(s.substr(i));
+        break;
+      }
       o += "<strong>" + inlineHtml(s.substr(i + 2, e - i - 2), base) + "</strong>";
       i = e + 2;
     } else if ((s[i] == '!' && i + 1 < s.size() && s[i + 1] == '[') || s[i] == '[') {
       const bool img = s[i] == '!';
       const auto close = s.find("](", i);
       const auto end = close == std::string::npos ? close : s.find(')', close);
-      if (end == std::string::npos) { o += escape(s.substr(i, 1)); ++i; continue; }
+      if (end == std::string::npos) {
+        o += escape(s.substr(i, 1));
+        ++i;
+        continue;
+      }
       const std::string text = s.substr(i + (img ? 2 : 1), close - i - (img ? 2 : 1));
       const std::string target = s.substr(close + 2, end - close - 2);
       if (img) {
@@ -143,7 +162,8 @@ std::string markdownToHtml(const std::string& md, const std::filesystem::path& b
     } else if (l.rfind("- ", 0) == 0) {
       flush();
       o << "<ul>\n";
-      for (; i < lines.size() && lines[i].rfind("- ", 0) == 0; ++i) o << "<li>" << inlineHtml(lines[i].substr(2), base) << "</li>\n";
+      for (; i < lines.size() && lines[i].rfind("- ", 0) == 0; ++i)
+        o << "<li>" << inlineHtml(lines[i].substr(2), base) << "</li>\n";
       --i;
       o << "</ul>\n";
     } else if (l[0] == '|') {

@@ -16,8 +16,7 @@ class InputError : public std::runtime_error {
   long line() const { return line_; }
 
  private:
-  static std::string format(const std::filesystem::path& file, const std::string& message,
-                            long line) {
+  static std::string format(const std::filesystem::path& file, const std::string& message, long line) {
     std::string s = file.string();
     if (line > 0) {
       s.append(":");

@@ -3,8 +3,7 @@
 namespace overmps::compare {
 
 namespace {
-void walk(const nlohmann::json& node, const std::string& rest, const std::string& done,
-          std::vector<PathMatch>& out) {
+void walk(const nlohmann::json& node, const std::string& rest, const std::string& done, std::vector<PathMatch>& out) {
   if (rest.empty()) {
     out.push_back({done, &node});
     return;

@@ -12,7 +12,7 @@
 namespace overmps::compare {
 
 struct PathMatch {
-  std::string path;                  ///< concrete path (with `*` replaced by the key)
+  std::string path;  ///< concrete path (with `*` replaced by the key)
   const nlohmann::json* value = nullptr;
 };
 

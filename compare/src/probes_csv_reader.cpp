@@ -14,8 +14,7 @@ std::map<std::string, TimeSeries> readProbesCsv(const std::filesystem::path& fil
   if (header.empty() || header[0] != "time")
     throw InputError(file, "first header field must be `time`", static_cast<long>(i + 1));
   for (std::size_t c = 1; c < header.size(); ++c)
-    if (header[c].empty())
-      throw InputError(file, "empty probe name in header", static_cast<long>(i + 1));
+    if (header[c].empty()) throw InputError(file, "empty probe name in header", static_cast<long>(i + 1));
   std::vector<TimeSeries> cols(header.size() - 1);
   for (++i; i < lines.size(); ++i) {
     std::string l = trim(lines[i]);
@@ -23,8 +22,8 @@ std::map<std::string, TimeSeries> readProbesCsv(const std::filesystem::path& fil
     long ln = static_cast<long>(i + 1);
     auto f = split(l, ',');
     if (f.size() != header.size())
-      throw InputError(file, "expected " + std::to_string(header.size()) + " fields, found " +
-                                 std::to_string(f.size()), ln);
+      throw InputError(file, "expected " + std::to_string(header.size()) + " fields, found " + std::to_string(f.size()),
+                       ln);
     double t = parseNumber(f[0], file, ln);
     for (std::size_t c = 1; c < f.size(); ++c) cols[c - 1].push(t, parseNumber(f[c], file, ln));
   }

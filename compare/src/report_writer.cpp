@@ -50,14 +50,18 @@ std::set<std::string> probeNames(const json& m, char c) {
   std::set<std::string> n;
   for (const auto& s : sources(m, true))
     for (auto it = s.j->begin(); it != s.j->end(); ++it)
-      if (isPressureProbe(it.key()) && c == 'P') n.insert(it.key());
-      else if (isHeightProbe(it.key()) && c == 'H') n.insert(it.key());
+      if (isPressureProbe(it.key()) && c == 'P')
+        n.insert(it.key());
+      else if (isHeightProbe(it.key()) && c == 'H')
+        n.insert(it.key());
   return n;
 }
 
 void pressureTable(std::ostream& o, const json& m, const std::string& p) {
-  o << "\n### " << p << "\n\n| source | peak [Pa] | 1 ms peak [Pa] | raw / 1 ms | peak time [s] | onset (1 kPa) [s] | "
-       "1 ms peak err vs exp | peak-time err vs exp [s] | window RMS vs exp | peak err vs VOF | peak-time err vs VOF [s] | "
+  o << "\n### " << p
+    << "\n\n| source | peak [Pa] | 1 ms peak [Pa] | raw / 1 ms | peak time [s] | onset (1 kPa) [s] | "
+       "1 ms peak err vs exp | peak-time err vs exp [s] | window RMS vs exp | peak err vs VOF | peak-time err vs VOF "
+       "[s] | "
        "window RMS vs VOF |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : sources(m, true)) {
     const json& x = get(*s.j, {p.c_str()});
@@ -66,13 +70,15 @@ void pressureTable(std::ostream& o, const json& m, const std::string& p) {
       << f(get(x, {"raw_over_box"}), "%.2f") << " | " << f(x["peak_time"], "%.4f") << " | "
       << f(get(x, {"onset_time"}), "%.4f") << " | " << pct(get(x, {"vs_exp", "peak_box_rel_error"})) << " | "
       << f(get(x, {"vs_exp", "peak_time_error"}), "%+.4f") << " | " << pct(get(x, {"vs_exp", "window_rms_error"}))
-      << " | " << pct(get(x, {"vs_vof", "peak_rel_error"})) << " | " << f(get(x, {"vs_vof", "peak_time_error"}), "%+.4f")
-      << " | " << pct(get(x, {"vs_vof", "window_rms_error"})) << " |\n";
+      << " | " << pct(get(x, {"vs_vof", "peak_rel_error"})) << " | "
+      << f(get(x, {"vs_vof", "peak_time_error"}), "%+.4f") << " | " << pct(get(x, {"vs_vof", "window_rms_error"}))
+      << " |\n";
   }
 }
 
 void heightTable(std::ostream& o, const json& m, const std::string& h) {
-  o << "\n### " << h << "\n\n| source | arrival [s] | max [m] | max time [s] | NMAE vs exp | arrival err vs exp [s] | "
+  o << "\n### " << h
+    << "\n\n| source | arrival [s] | max [m] | max time [s] | NMAE vs exp | arrival err vs exp [s] | "
        "NMAE vs VOF | arrival err vs VOF [s] |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : sources(m, true)) {
     const json& x = get(*s.j, {h.c_str()});
@@ -87,8 +93,7 @@ void heightTable(std::ostream& o, const json& m, const std::string& h) {
 void images(std::ostream& o, const std::vector<PlotRef>& plots, const std::string& section,
             const std::string& prefix = "") {
   for (const auto& p : plots)
-    if (p.section == section && p.title.rfind(prefix, 0) == 0)
-      o << "\n![" << p.title << "](" << p.file << ")\n";
+    if (p.section == section && p.title.rfind(prefix, 0) == 0) o << "\n![" << p.title << "](" << p.file << ")\n";
 }
 
 /// The ParaView pictures of tools/paraview-views: MPS fluid by pressure and the VOF alpha = 0.5
@@ -126,13 +131,14 @@ void provenanceTable(std::ostream& o, const json& m) {
   };
   row("this report (overmps-compare)", get(m, {"provenance"}));
   if (m.contains("runs"))
-    for (auto it = m["runs"].begin(); it != m["runs"].end(); ++it) row("MPS run `" + it.key() + "`", get(it.value(), {"provenance"}));
+    for (auto it = m["runs"].begin(); it != m["runs"].end(); ++it)
+      row("MPS run `" + it.key() + "`", get(it.value(), {"provenance"}));
 }
 
 }  // namespace
 
 void writeReport(const std::filesystem::path& file, const json& m, const std::vector<PlotRef>& plots,
-                  const std::vector<CriterionResult>& criteria, bool criteria_given) {
+                 const std::vector<CriterionResult>& criteria, bool criteria_given) {
   std::ofstream o(file);
   o << "# overmps-compare report\n\nMARIN 3-D dam break with a box (SPHERIC Test 2, Kleefsman et al. 2005): "
        "MPS runs against the OpenFOAM VOF reference and the measurements. All figures are in `metrics.json`.\n\n";
@@ -147,7 +153,8 @@ void writeReport(const std::filesystem::path& file, const json& m, const std::ve
       o << "**sha256 `" << e.value("sha256", "") << "` differs from the published SPHERIC Test 2 series** (`"
         << e.value("expected_sha256", "") << "`): the figures below are against another file\n";
   } else {
-    o << "- experiment: **not available** (" << e.value("note", "") << (e.contains("file") ? ": `" + e["file"].get<std::string>() + "`" : "")
+    o << "- experiment: **not available** (" << e.value("note", "")
+      << (e.contains("file") ? ": `" + e["file"].get<std::string>() + "`" : "")
       << "); MPS is compared against VOF only. The measurements are " << e.value("source", "")
       << "; pass the file with `--exp FILE` or set `OVERMPS_EXP_DATA`\n";
   }
@@ -179,7 +186,8 @@ void writeReport(const std::filesystem::path& file, const json& m, const std::ve
 
   if (criteria_given) {
     o << "\n## Criteria\n\n| metric | result | detail |\n|---|---|---|\n";
-    for (const auto& c : criteria) o << "| `" << c.name << "` | " << (c.pass ? "pass" : "**FAIL**") << " | " << c.message << " |\n";
+    for (const auto& c : criteria)
+      o << "| `" << c.name << "` | " << (c.pass ? "pass" : "**FAIL**") << " | " << c.message << " |\n";
     if (criteria.empty()) o << "| (none) | | |\n";
   }
 
@@ -199,7 +207,8 @@ void writeReport(const std::filesystem::path& file, const json& m, const std::ve
   section("Pressure", 'P', "P1", "pressure", pressureTable);
   section("Water height", 'H', "H2", "height", heightTable);
 
-  o << "\n## Free surface\n\nDistance from the MPS free-surface particles (fluid, `free_surface == 1`; fine level inside "
+  o << "\n## Free surface\n\nDistance from the MPS free-surface particles (fluid, `free_surface == 1`; fine level "
+       "inside "
        "the overlap region) of the frame nearest each time to the VOF alpha = 0.5 isosurface; depth maps h(x, y) "
        "(MPS: particle volume per column / cell area; VOF: wet length of vertical lines through the isosurface).\n\n"
        "| run | time [s] | MPS frame [s] | VOF surface [s] | points | mean [m] | p95 [m] | max [m] | overlap points | "
@@ -211,10 +220,10 @@ void writeReport(const std::filesystem::path& file, const json& m, const std::ve
         const json& s = st.value();
         o << "| " << it.key() << " | " << st.key() << " | " << f(get(s, {"frame_time"}), "%.4f") << " | "
           << f(get(s, {"vof_time"}), "%.4f") << " | " << f(get(s, {"whole", "count"}), "%.0f") << " | "
-          << f(get(s, {"whole", "mean"})) << " | " << f(get(s, {"whole", "p95"})) << " | " << f(get(s, {"whole", "max"}))
-          << " | " << f(get(s, {"overlap", "count"}), "%.0f") << " | " << f(get(s, {"overlap", "mean"})) << " | "
-          << f(get(s, {"overlap", "p95"})) << " | " << f(get(s, {"overlap", "max"})) << " | "
-          << f(get(s, {"depth", "mean_abs_diff"})) << " |";
+          << f(get(s, {"whole", "mean"})) << " | " << f(get(s, {"whole", "p95"})) << " | "
+          << f(get(s, {"whole", "max"})) << " | " << f(get(s, {"overlap", "count"}), "%.0f") << " | "
+          << f(get(s, {"overlap", "mean"})) << " | " << f(get(s, {"overlap", "p95"})) << " | "
+          << f(get(s, {"overlap", "max"})) << " | " << f(get(s, {"depth", "mean_abs_diff"})) << " |";
         if (s.contains("note")) o << " " << s["note"].get<std::string>();
         o << "\n";
       }
@@ -223,9 +232,10 @@ void writeReport(const std::filesystem::path& file, const json& m, const std::ve
   o << "\n## Run time against error\n\n| source | wall time [s] | end time [s] | particles | P1 peak err vs exp | "
        "P1 window RMS vs exp | H2 NMAE vs exp |\n|---|---|---|---|---|---|---|\n";
   for (const auto& s : sources(m, false)) {
-    o << "| " << s.label << " | " << f(get(*s.j, {"wall_time_s"}), "%.1f") << " | " << f(get(*s.j, {"end_time"}), "%.3f")
-      << " | " << f(get(*s.j, {"particles", "total"}), "%.0f") << " | " << pct(get(*s.j, {"P1", "vs_exp", "peak_rel_error"}))
-      << " | " << pct(get(*s.j, {"P1", "vs_exp", "window_rms_error"})) << " | " << pct(get(*s.j, {"H2", "vs_exp", "nmae"}))
+    o << "| " << s.label << " | " << f(get(*s.j, {"wall_time_s"}), "%.1f") << " | "
+      << f(get(*s.j, {"end_time"}), "%.3f") << " | " << f(get(*s.j, {"particles", "total"}), "%.0f") << " | "
+      << pct(get(*s.j, {"P1", "vs_exp", "peak_rel_error"})) << " | "
+      << pct(get(*s.j, {"P1", "vs_exp", "window_rms_error"})) << " | " << pct(get(*s.j, {"H2", "vs_exp", "nmae"}))
       << " |\n";
   }
   images(o, plots, "runtime");

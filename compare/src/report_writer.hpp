@@ -11,8 +11,7 @@
 namespace overmps::compare {
 
 /// Writes the Markdown report. `criteria` may be empty (no --criteria).
-void writeReport(const std::filesystem::path& file, const nlohmann::json& metrics,
-                  const std::vector<PlotRef>& plots, const std::vector<CriterionResult>& criteria,
-                  bool criteria_given);
+void writeReport(const std::filesystem::path& file, const nlohmann::json& metrics, const std::vector<PlotRef>& plots,
+                 const std::vector<CriterionResult>& criteria, bool criteria_given);
 
 }  // namespace overmps::compare

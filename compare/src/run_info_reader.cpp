@@ -61,8 +61,8 @@ RunInfo readRunInfo(const std::filesystem::path& file) {
       r.overlap_spacing = numberAt(sc, {"overlap", "spacing"});
       if (sc["overlap"].contains("region")) r.overlap_region = boxFromJson(sc["overlap"]["region"]);
     }
-    if (sc.contains("geometry") && sc["geometry"].is_object() &&
-        sc["geometry"].contains("obstacles") && sc["geometry"]["obstacles"].is_array())
+    if (sc.contains("geometry") && sc["geometry"].is_object() && sc["geometry"].contains("obstacles") &&
+        sc["geometry"]["obstacles"].is_array())
       for (const auto& o : sc["geometry"]["obstacles"])
         if (auto b = boxFromJson(o)) r.obstacles.push_back(*b);
   }

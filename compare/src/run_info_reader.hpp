@@ -13,9 +13,9 @@
 namespace overmps::compare {
 
 struct RunInfo {
-  nlohmann::json raw;                 ///< the whole file
-  std::string status;                 ///< "" when absent
-  std::string scene_name;             ///< scene.name, "" when absent
+  nlohmann::json raw;      ///< the whole file
+  std::string status;      ///< "" when absent
+  std::string scene_name;  ///< scene.name, "" when absent
   std::optional<double> end_time;
   std::optional<double> wall_time_s;
   std::optional<long> steps;

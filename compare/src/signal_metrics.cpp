@@ -26,8 +26,7 @@ double integralTo(const TimeSeries& s, const std::vector<double>& I, double x) {
 
 std::vector<double> runningIntegral(const TimeSeries& s) {
   std::vector<double> I(s.size(), 0.0);
-  for (std::size_t k = 1; k < s.size(); ++k)
-    I[k] = I[k - 1] + 0.5 * (s.v[k] + s.v[k - 1]) * (s.t[k] - s.t[k - 1]);
+  for (std::size_t k = 1; k < s.size(); ++k) I[k] = I[k - 1] + 0.5 * (s.v[k] + s.v[k - 1]) * (s.t[k] - s.t[k - 1]);
   return I;
 }
 
@@ -63,8 +62,7 @@ PressureStats pressureStats(const TimeSeries& p, const MetricParams& mp) {
   return st;
 }
 
-PressureComparison comparePressure(const TimeSeries& s, const TimeSeries& r,
-                                    const MetricParams& mp) {
+PressureComparison comparePressure(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
   PressureComparison c;
   auto ss = pressureStats(s, mp), rs = pressureStats(r, mp);
   c.peak_rel_error = std::abs(ss.peak - rs.peak) / std::abs(rs.peak);
@@ -111,8 +109,7 @@ HeightStats heightStats(const TimeSeries& h, const MetricParams& mp) {
   return st;
 }
 
-HeightComparison compareHeight(const TimeSeries& s, const TimeSeries& r,
-                                const MetricParams& mp) {
+HeightComparison compareHeight(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp) {
   HeightComparison c;
   if (s.empty() || r.empty()) return c;
   auto ss = heightStats(s, mp), rs = heightStats(r, mp);

@@ -9,12 +9,12 @@
 namespace overmps::compare {
 
 struct MetricParams {
-  double clock_dt = 1e-3;        ///< common clock period [s]
-  double onset_level = 1000.0;   ///< pressure onset threshold [Pa]
-  double window_before = 0.02;   ///< impact window starts this long before the reference onset
-  double window_after = 0.10;    ///< ... and ends this long after it [s]
-  double arrival_rise = 0.01;    ///< height arrival: first rise above initial + this [m]
-  double box_width = 1e-3;       ///< pressure box mean: the sensor's sampling interval [s]
+  double clock_dt = 1e-3;       ///< common clock period [s]
+  double onset_level = 1000.0;  ///< pressure onset threshold [Pa]
+  double window_before = 0.02;  ///< impact window starts this long before the reference onset
+  double window_after = 0.10;   ///< ... and ends this long after it [s]
+  double arrival_rise = 0.01;   ///< height arrival: first rise above initial + this [m]
+  double box_width = 1e-3;      ///< pressure box mean: the sensor's sampling interval [s]
 };
 
 /// Pressure signal on its own.
@@ -57,8 +57,7 @@ struct PressureComparison {
   std::optional<double> window_begin, window_end;
   std::size_t window_samples = 0;
 };
-PressureComparison comparePressure(const TimeSeries& s, const TimeSeries& r,
-                                    const MetricParams& mp = {});
+PressureComparison comparePressure(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp = {});
 
 /// Height signal on its own.
 ///  initial      = h(t_0), the first sample
@@ -82,8 +81,7 @@ struct HeightComparison {
   double t_begin = 0, t_end = 0;
   std::size_t samples = 0;
 };
-HeightComparison compareHeight(const TimeSeries& s, const TimeSeries& r,
-                                const MetricParams& mp = {});
+HeightComparison compareHeight(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp = {});
 
 /// The part of a series within [t0, t1] (raw samples).
 TimeSeries clip(const TimeSeries& s, double t0, double t1);

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <vector>
 
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkStaticCellLocator.h>
-#include <vtkPolyData.h>
 
 #include "box.hpp"
 

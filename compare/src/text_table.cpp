@@ -38,8 +38,7 @@ double parseNumber(const std::string& field, const std::filesystem::path& file, 
   if (f.empty()) throw InputError(file, "empty field where a number was expected", line);
   char* end = nullptr;
   double d = std::strtod(f.c_str(), &end);
-  if (end != f.c_str() + f.size())
-    throw InputError(file, "'" + f + "' is not a number", line);
+  if (end != f.c_str() + f.size()) throw InputError(file, "'" + f + "' is not a number", line);
   return d;
 }
 

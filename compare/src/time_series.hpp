@@ -15,7 +15,10 @@ struct TimeSeries {
   std::size_t size() const { return t.size(); }
   double tBegin() const { return t.front(); }
   double tEnd() const { return t.back(); }
-  void push(double time, double value) { t.push_back(time); v.push_back(value); }
+  void push(double time, double value) {
+    t.push_back(time);
+    v.push_back(value);
+  }
 
   /// Linear interpolation at `time`; NaN outside [tBegin(), tEnd()] (1e-12 s tolerance).
   double at(double time) const;
@@ -34,8 +37,7 @@ std::vector<double> resample(const TimeSeries& s, const std::vector<double>& tim
 /// First time t >= from at which the signal reaches `level` from below:
 /// the first sample pair with v[i-1] < level <= v[i], located by linear interpolation
 /// (or t[0] itself when v[0] >= level and t[0] >= from). Empty when never reached.
-std::optional<double> firstCrossing(const TimeSeries& s, double level,
-                                     double from = -1e300);
+std::optional<double> firstCrossing(const TimeSeries& s, double level, double from = -1e300);
 
 struct Extremum {
   double value = 0;

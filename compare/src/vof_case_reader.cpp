@@ -22,8 +22,9 @@ TimeSeries heightFromAlphaProbes(const FoamTable& t, const fs::path& file) {
   if (loc.size() == n) {
     dz = (loc.back()[2] - loc.front()[2]) / static_cast<double>(n - 1);
   } else {
-    throw InputError(file, "probe coordinates (# Probe N (x y z)) missing or not matching the "
-                           "number of columns; cannot derive dz");
+    throw InputError(file,
+                     "probe coordinates (# Probe N (x y z)) missing or not matching the "
+                     "number of columns; cannot derive dz");
   }
   dz = std::abs(dz);
   for (const auto& r : t.rows) {
@@ -91,8 +92,7 @@ std::optional<long> readMeshCells(const fs::path& owner) {
   in.read(head.data(), std::streamsize(head.size()));
   head.resize(std::size_t(in.gcount()));
   std::smatch m;
-  if (std::regex_search(head, m, std::regex(R"(note\s+"[^"]*nCells:\s*([0-9]+))")))
-    return std::stol(m[1].str());
+  if (std::regex_search(head, m, std::regex(R"(note\s+"[^"]*nCells:\s*([0-9]+))"))) return std::stol(m[1].str());
   return std::nullopt;
 }
 

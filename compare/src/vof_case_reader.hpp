@@ -26,18 +26,18 @@ namespace overmps::compare {
 
 struct VofCase {
   std::filesystem::path dir;
-  std::map<std::string, TimeSeries> pressure;  ///< P1..
-  std::map<std::string, TimeSeries> height;    ///< H1..H4
+  std::map<std::string, TimeSeries> pressure;                      ///< P1..
+  std::map<std::string, TimeSeries> height;                        ///< H1..H4
   std::vector<std::pair<double, std::filesystem::path>> surfaces;  ///< time -> isosurface file
   std::optional<TimeSeries> water_volume;
-  std::optional<double> wall_time_s;       ///< ClockTime
-  std::optional<double> execution_time_s;  ///< ExecutionTime (CPU)
-  std::optional<double> end_time;          ///< last time of solverInfo (or of the log)
-  std::optional<long> steps;               ///< time steps: rows of solverInfo
+  std::optional<double> wall_time_s;            ///< ClockTime
+  std::optional<double> execution_time_s;       ///< ExecutionTime (CPU)
+  std::optional<double> end_time;               ///< last time of solverInfo (or of the log)
+  std::optional<long> steps;                    ///< time steps: rows of solverInfo
   std::optional<double> p_rgh_iterations_mean;  ///< of the first p_rgh solve of each step
   std::optional<long> p_rgh_iterations_max;
-  std::optional<long> cells;               ///< of the mesh
-  std::vector<std::string> missing;        ///< inputs not found, as relative paths
+  std::optional<long> cells;         ///< of the mesh
+  std::vector<std::string> missing;  ///< inputs not found, as relative paths
   std::vector<std::filesystem::path> files_read;
 };
 

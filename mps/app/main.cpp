@@ -1,8 +1,8 @@
 // overmps: the command line. See README.md for the contract (exit codes, outputs).
-#include <CLI/CLI.hpp>
 #include <omp.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <cerrno>
 #include <cmath>
@@ -16,9 +16,9 @@
 #include <sstream>
 
 #include "BuildInfo.hpp"
+#include "core/MachineMemory.hpp"
 #include "output/AtomicFile.hpp"
 #include "output/Checkpoint.hpp"
-#include "core/MachineMemory.hpp"
 #include "scene/Footprint.hpp"
 #include "scene/SceneDocs.hpp"
 #include "scene/SceneJson.hpp"
@@ -147,8 +147,7 @@ int main(int argc, char** argv) {
                   "simulated end time, s (default: the scene's time.end; with --restart, the end time "
                   "the run was asked for)");
   auto* setOpt = run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
-  run->add_option("--threads", threads,
-                  "OpenMP threads (default: all cores; with --restart, as many as the run had)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores; with --restart, as many as the run had)");
   auto* forceOpt = run->add_flag("--force", force, "overwrite the results of an earlier run in --out");
   run->add_option("--restart", restartDir,
                   "continue the run in DIR from its last checkpoint (DIR/checkpoint.bin, written every "
@@ -216,7 +215,8 @@ int main(int argc, char** argv) {
     const Footprint coarse = estimateFootprint(scene, scene.spacing, std::nullopt);
     if (explain) {
       std::cout << explainScene(scene);
-      std::printf("footprint: about %.0f particles (%.0f fluid), %.0f MB", coarse.particles(), coarse.fluid, coarse.bytes / 1e6);
+      std::printf("footprint: about %.0f particles (%.0f fluid), %.0f MB", coarse.particles(), coarse.fluid,
+                  coarse.bytes / 1e6);
       if (scene.overlap) {
         const Footprint fine = estimateFootprint(scene, scene.overlap->spacing, scene.overlap->region);
         std::printf("; a fine level of at most %.0f particles, %.0f MB", fine.particles(), fine.bytes / 1e6);
@@ -227,11 +227,12 @@ int main(int argc, char** argv) {
     // The resolved scene, and the estimate the memory guard judged it by.
     auto j = sceneToJson(scene);
     auto level = [](const Footprint& f) {
-      return nlohmann::ordered_json{{"particles", f.particles()}, {"fluid", f.fluid}, {"wall", f.wall},
-                                    {"dummy", f.dummy}, {"bytes", f.bytes}};
+      return nlohmann::ordered_json{
+          {"particles", f.particles()}, {"fluid", f.fluid}, {"wall", f.wall}, {"dummy", f.dummy}, {"bytes", f.bytes}};
     };
     j["footprint"]["coarse"] = level(coarse);
-    if (scene.overlap) j["footprint"]["fine"] = level(estimateFootprint(scene, scene.overlap->spacing, scene.overlap->region));
+    if (scene.overlap)
+      j["footprint"]["fine"] = level(estimateFootprint(scene, scene.overlap->spacing, scene.overlap->region));
     j["footprint"]["machine_memory_bytes"] = machineMemoryBytes();
     std::cout << j.dump(2) << "\n";
     return kOk;
@@ -249,18 +250,19 @@ int main(int argc, char** argv) {
         const OutputState& state = sim.restore(restartDir);
         if (endTime <= 0) end = state.end_time;
         if (end < sim.time() - 1e-9 * scene.max_dt)
-          throw SceneError("--end-time", 0, "", std::to_string(end) + " s is before the checkpoint's t = " +
-                                                    std::to_string(sim.time()) + " s");
+          throw SceneError(
+              "--end-time", 0, "",
+              std::to_string(end) + " s is before the checkpoint's t = " + std::to_string(sim.time()) + " s");
         if (threads == 0 && state.threads > 0) omp_set_num_threads(state.threads);
         if (omp_get_max_threads() != state.threads)
-          spdlog::warn("the run had {} threads, this one {}: it will not repeat the run to the last bit",
-                       state.threads, omp_get_max_threads());
+          spdlog::warn("the run had {} threads, this one {}: it will not repeat the run to the last bit", state.threads,
+                       omp_get_max_threads());
       } catch (const std::runtime_error& e) {  // CheckpointError, SceneError
         std::fprintf(stderr, "overmps: error: %s\n", e.what());
         return kBadInput;
       }
-      spdlog::info("overmps: restart of {} from t = {} s (step {}), to t = {} s, {} threads", restartDir,
-                   sim.time(), sim.stats().steps, end, omp_get_max_threads());
+      spdlog::info("overmps: restart of {} from t = {} s (step {}), to t = {} s, {} threads", restartDir, sim.time(),
+                   sim.stats().steps, end, omp_get_max_threads());
     } else {
       storeScene(outDir, sceneText, scenePath, sets);
       spdlog::info("overmps: scene {} ({}), spacing {} m, to t = {} s, {} threads", scene.name, scene.file,
@@ -275,12 +277,12 @@ int main(int argc, char** argv) {
     auto progress = [&](const Progress& g) {
       const double left = g.time > 0 ? g.wall_s * (g.end_time - g.time) / g.time : NAN;
       if (tty) {
-        std::fprintf(stderr, "\rt = %.4f / %.3f s  step %ld  dt %.2e  PPE %d it  %zu particles  ETA %s   ",
-                     g.time, g.end_time, g.step, g.dt, g.ppe_iterations, g.particles, eta(left).c_str());
+        std::fprintf(stderr, "\rt = %.4f / %.3f s  step %ld  dt %.2e  PPE %d it  %zu particles  ETA %s   ", g.time,
+                     g.end_time, g.step, g.dt, g.ppe_iterations, g.particles, eta(left).c_str());
       } else if (g.wall_s - lastLog >= 10.0) {
         lastLog = g.wall_s;
-        spdlog::info("t = {:.4f} / {:.3f} s, step {}, dt {:.2e}, PPE {} it, {} particles, ETA {}", g.time,
-                     g.end_time, g.step, g.dt, g.ppe_iterations, g.particles, eta(left));
+        spdlog::info("t = {:.4f} / {:.3f} s, step {}, dt {:.2e}, PPE {} it, {} particles, ETA {}", g.time, g.end_time,
+                     g.step, g.dt, g.ppe_iterations, g.particles, eta(left));
       }
     };
     const Simulation::Outcome outcome = sim.run(outDir, end, progress);

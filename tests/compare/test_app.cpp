@@ -38,20 +38,22 @@ struct Fixture {
     for (int i = 0; i < 30; ++i)
       for (int j = 0; j < 10; ++j) {
         double x = 0.05 + 0.1 * i, y = 0.05 + 0.1 * j;
-        if (x < 1.5) frame.push_back({{x, y, 0.30}, 0, 1, 1});
-        else frame.push_back({{x, y, 0.32}, 0, 1, 0});
+        if (x < 1.5)
+          frame.push_back({{x, y, 0.30}, 0, 1, 1});
+        else
+          frame.push_back({{x, y, 0.32}, 0, 1, 0});
         frame.push_back({{x, y, 0.10}, 0, 0, x < 1.5 ? 1 : 0});
         if (x < 1.5) frame.push_back({{x, y, 0.31}, 0, 1, 0});  // coarse in the overlap: ignored
         frame.push_back({{x, y, -0.02}, 1, 0, 0});
       }
     writeMpsRun(run, csv.str(),
-                  R"({"status": "completed", "end_time": 1.0, "steps": 1000, "wall_time_s": 12.5,
+                R"({"status": "completed", "end_time": 1.0, "steps": 1000, "wall_time_s": 12.5,
                       "particles": {"fluid": 900, "wall": 300, "dummy": 0, "total": 1200},
                       "ppe_iterations": {"mean": 20, "max": 40}, "fluid_volume": {"initial": 0.6754, "final": 0.6754},
                       "scene": {"name": "synthetic-ov", "resolution": {"spacing": 0.04},
                         "geometry": {"tank": {"min": [0,0,0], "max": [3.22,1,1]}, "obstacles": []},
                         "overlap": {"spacing": 0.02, "region": {"min": [0,0,0], "max": [1.5,1,1]}}}})",
-                  {{0.5, frame}, {0.56, frame}});
+                {{0.5, frame}, {0.56, frame}});
     // VOF: P1 peaks 9000 Pa at 0.43 s; H2 from alpha columns (10 probes, dz 0.1), 0.2 m
     std::ostringstream p, h;
     p << "# Probe 0 (0.8245 0.471 0.021)\n# Probe 1 (0.8245 0.471 0.061)\n#  Probe 0 1\n#  Time\n";
@@ -137,12 +139,28 @@ TEST(App, CriteriaExitCodes) {
   writeFile(f.d / "missing.yaml", "runs.ov.P7.vs_exp.peak_rel_error: {max: 0.1}\n");
   writeFile(f.d / "bad.yaml", "runs.ov.P1.peak: {max: 1}\nruns.ov.P1.peak_time: {upper: 1}\n");
   std::string out;
-  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r1").string() + " --criteria " + (f.d / "ok.yaml").string(), &out), 0) << out;
-  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r2").string() + " --criteria " + (f.d / "fail.yaml").string(), &out), 1) << out;
+  EXPECT_EQ(
+      f.runTool(f.common() + " --no-plots --out " + (f.d / "r1").string() + " --criteria " + (f.d / "ok.yaml").string(),
+                &out),
+      0)
+      << out;
+  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r2").string() + " --criteria " +
+                          (f.d / "fail.yaml").string(),
+                      &out),
+            1)
+      << out;
   EXPECT_NE(out.find("FAIL runs.ov.P1.vs_exp.peak_rel_error"), std::string::npos) << out;
-  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r3").string() + " --criteria " + (f.d / "missing.yaml").string(), &out), 1) << out;
+  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r3").string() + " --criteria " +
+                          (f.d / "missing.yaml").string(),
+                      &out),
+            1)
+      << out;
   EXPECT_NE(out.find("no such metric"), std::string::npos) << out;
-  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r4").string() + " --criteria " + (f.d / "bad.yaml").string(), &out), 2) << out;
+  EXPECT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r4").string() + " --criteria " +
+                          (f.d / "bad.yaml").string(),
+                      &out),
+            2)
+      << out;
   EXPECT_NE(out.find("bad.yaml:2"), std::string::npos) << out;
   EXPECT_NE(out.find("runs.ov.P1.peak_time"), std::string::npos) << out;
 }
@@ -161,7 +179,10 @@ TEST(App, MissingExperimentComparesAgainstVofOnly) {
   Fixture f;
   std::string out;
   ASSERT_EQ(f.runTool("--mps " + f.run.string() + " --vof " + f.vof.string() + " --exp " +
-                           (f.d / "absent.dat").string() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
+                          (f.d / "absent.dat").string() + " --no-plots --out " + (f.d / "r").string(),
+                      &out),
+            0)
+      << out;
   auto m = load(f.d / "r" / "metrics.json");
   EXPECT_FALSE(m["inputs"]["experiment"]["available"].get<bool>());
   EXPECT_FALSE(m["runs"]["synthetic-ov"]["P1"].contains("vs_exp"));  // label = scene name
@@ -176,8 +197,10 @@ TEST(App, FurtherVofCasesJoinTheRunTimeComparison) {
   Fixture f;
   fs::copy(f.vof, f.d / "vof2", fs::copy_options::recursive);
   std::string out;
-  ASSERT_EQ(f.runTool(f.common() + " --vof " + (f.d / "vof2").string() + ":vof-coarse --out " + (f.d / "r").string(),
-                       &out), 0) << out;
+  ASSERT_EQ(
+      f.runTool(f.common() + " --vof " + (f.d / "vof2").string() + ":vof-coarse --out " + (f.d / "r").string(), &out),
+      0)
+      << out;
   auto m = load(f.d / "r" / "metrics.json");
   ASSERT_TRUE(m["vof_runs"].contains("vof-coarse")) << m["vof_runs"].dump();
   const auto& v = m["vof_runs"]["vof-coarse"];
@@ -209,10 +232,13 @@ TEST(App, ExperimentFileIsIdentifiedBySha256) {
   // No --exp: OVERMPS_EXP_DATA is read; neither: the report names the source and both ways.
   const std::string noExp = "--mps " + f.run.string() + ":ov --vof " + f.vof.string() + " --no-plots --out ";
   const std::string env = "OVERMPS_EXP_DATA=" + f.exp.string() + " ";
-  ASSERT_EQ(std::system((env + OVERMPS_COMPARE_EXE + " " + noExp + (f.d / "env").string() + " >/dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(
+      std::system((env + OVERMPS_COMPARE_EXE + " " + noExp + (f.d / "env").string() + " >/dev/null 2>&1").c_str()), 0);
   EXPECT_TRUE(load(f.d / "env" / "metrics.json")["inputs"]["experiment"]["available"].get<bool>());
   ASSERT_EQ(std::system(("env -u OVERMPS_EXP_DATA " + std::string(OVERMPS_COMPARE_EXE) + " " + noExp +
-                         (f.d / "none").string() + " >/dev/null 2>&1").c_str()), 0);
+                         (f.d / "none").string() + " >/dev/null 2>&1")
+                            .c_str()),
+            0);
   const std::string s2 = slurp(f.d / "none" / "report.md");
   EXPECT_NE(s2.find("spheric-sph.org/tests/test-02"), std::string::npos) << s2;
   EXPECT_NE(s2.find("OVERMPS_EXP_DATA"), std::string::npos);
@@ -221,11 +247,16 @@ TEST(App, ExperimentFileIsIdentifiedBySha256) {
 
 // The published series, where this machine has it (../shared/data beside the repository).
 TEST(App, PublishedSeriesMatchesItsSha256) {
-  const fs::path real = fs::path(OVERMPS_SOURCE_DIR) / ".." / "shared" / "data" / "kleefsman" / "test_case_2_exp_data.dat";
+  const fs::path real =
+      fs::path(OVERMPS_SOURCE_DIR) / ".." / "shared" / "data" / "kleefsman" / "test_case_2_exp_data.dat";
   if (!fs::exists(real)) GTEST_SKIP() << real << " not present";
   Fixture f;
   std::string out;
-  ASSERT_EQ(f.runTool("--mps " + f.run.string() + ":ov --exp " + real.string() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
+  ASSERT_EQ(
+      f.runTool("--mps " + f.run.string() + ":ov --exp " + real.string() + " --no-plots --out " + (f.d / "r").string(),
+                &out),
+      0)
+      << out;
   EXPECT_TRUE(load(f.d / "r" / "metrics.json")["inputs"]["experiment"]["sha256_matches"].get<bool>());
 }
 
@@ -236,8 +267,12 @@ TEST(App, VersionAndProvenance) {
   ASSERT_EQ(f.runTool("--version", &out), 0);
   EXPECT_EQ(out.rfind("overmps-compare " OVERMPS_VERSION " (commit ", 0), 0u) << out;
   auto rj = load(f.run / "run.json");
-  rj["provenance"] = {{"version", "0.0.7"}, {"commit", "feedc0ffee12"}, {"build_type", "Release"},
-                      {"compiler", "GNU 12.2.0"}, {"host", "rig-3"}, {"date", "2026-12-17T10:00:00Z"},
+  rj["provenance"] = {{"version", "0.0.7"},
+                      {"commit", "feedc0ffee12"},
+                      {"build_type", "Release"},
+                      {"compiler", "GNU 12.2.0"},
+                      {"host", "rig-3"},
+                      {"date", "2026-12-17T10:00:00Z"},
                       {"command", "overmps run a.yaml --out 'a|b'"}};
   writeFile(f.run / "run.json", rj.dump());
   ASSERT_EQ(f.runTool(f.common() + " --no-plots --out " + (f.d / "r").string(), &out), 0) << out;
@@ -248,7 +283,8 @@ TEST(App, VersionAndProvenance) {
   const std::string r = slurp(f.d / "r" / "report.md");
   ASSERT_NE(r.find("## Provenance"), std::string::npos);
   EXPECT_NE(r.find("| MPS run `ov` | 0.0.7 | feedc0ffee12 | Release | GNU 12.2.0 | rig-3 | 2026-12-17T10:00:00Z |"),
-            std::string::npos) << r.substr(r.find("## Provenance"));
+            std::string::npos)
+      << r.substr(r.find("## Provenance"));
   EXPECT_NE(r.find("'a\\|b'"), std::string::npos);  // a | in a command does not break the table
   EXPECT_NE(r.find("| this report (overmps-compare) | " OVERMPS_VERSION " |"), std::string::npos);
 }
@@ -276,14 +312,14 @@ TEST(App, HtmlReportIsSelfContained) {
   Fixture f;
   fs::create_directories(f.d / "rep" / "views");
   // A 1x1 PNG standing for a ParaView picture.
-  const unsigned char png[] = {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44,
-                               0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x06, 0x00, 0x00, 0x00, 0x1f,
-                               0x15, 0xc4, 0x89, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0xf8,
-                               0xcf, 0xc0, 0xf0, 0x1f, 0x00, 0x05, 0x00, 0x01, 0xff, 0x89, 0x99, 0x3d, 0x1d, 0x00, 0x00,
-                               0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  const unsigned char png[] = {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+                               0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x06, 0x00, 0x00,
+                               0x00, 0x1f, 0x15, 0xc4, 0x89, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x44, 0x41, 0x54, 0x78,
+                               0x9c, 0x63, 0xf8, 0xcf, 0xc0, 0xf0, 0x1f, 0x00, 0x05, 0x00, 0x01, 0xff, 0x89, 0x99,
+                               0x3d, 0x1d, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
   writeFile(f.d / "rep" / "views" / "mps-0.56.png", std::string(reinterpret_cast<const char*>(png), sizeof png));
   writeFile(f.d / "rep" / "views" / "views.json",
-             R"({"views": [{"time": 0.56, "mps_time": 0.56, "mps_png": "mps-0.56.png"}]})");
+            R"({"views": [{"time": 0.56, "mps_time": 0.56, "mps_png": "mps-0.56.png"}]})");
   std::string out;
   ASSERT_EQ(f.runTool(f.common() + " --out " + (f.d / "rep").string(), &out), 0) << out;
   const std::string md = slurp(f.d / "rep" / "report.md");
@@ -298,7 +334,10 @@ TEST(App, HtmlReportIsSelfContained) {
   EXPECT_NE(html.find("<h2>Provenance</h2>"), std::string::npos);
   // A views directory given but empty is bad input.
   fs::create_directories(f.d / "noviews");
-  EXPECT_EQ(f.runTool(f.common() + " --no-plots --views " + (f.d / "noviews").string() + " --out " + (f.d / "r2").string(), &out), 2);
+  EXPECT_EQ(
+      f.runTool(f.common() + " --no-plots --views " + (f.d / "noviews").string() + " --out " + (f.d / "r2").string(),
+                &out),
+      2);
   EXPECT_NE(out.find("views.json"), std::string::npos) << out;
 }
 
@@ -312,19 +351,20 @@ TEST(App, HtmlReportRendersInChromium) {
   ASSERT_EQ(f.runTool(f.common() + " --out " + (f.d / "rep").string(), &out), 0) << out;
   const std::string md = slurp(f.d / "rep" / "report.md");
   writeFile(f.d / "rep" / "harness.html",
-             "<!DOCTYPE html><html><head><title>loading</title></head><body>"
-             "<iframe id=\"r\" src=\"report.html\" width=\"1400\" height=\"900\"></iframe><script>"
-             "document.getElementById('r').onload = function () {"
-             "  var d = this.contentDocument, imgs = d.images, ok = 0;"
-             "  for (var i = 0; i < imgs.length; ++i) if (imgs[i].complete && imgs[i].naturalWidth > 0) ++ok;"
-             "  document.title = 'tables=' + d.getElementsByTagName('table').length + ' images=' + imgs.length +"
-             "                   ' decoded=' + ok; };"
-             "</script></body></html>");
+            "<!DOCTYPE html><html><head><title>loading</title></head><body>"
+            "<iframe id=\"r\" src=\"report.html\" width=\"1400\" height=\"900\"></iframe><script>"
+            "document.getElementById('r').onload = function () {"
+            "  var d = this.contentDocument, imgs = d.images, ok = 0;"
+            "  for (var i = 0; i < imgs.length; ++i) if (imgs[i].complete && imgs[i].naturalWidth > 0) ++ok;"
+            "  document.title = 'tables=' + d.getElementsByTagName('table').length + ' images=' + imgs.length +"
+            "                   ' decoded=' + ok; };"
+            "</script></body></html>");
   const fs::path profile = f.d / "chromium-profile";
   const std::string cmd = chromium.string() +
                           " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
                           " --disable-background-networking --disable-component-update --disable-sync"
-                          " --user-data-dir=" + profile.string() +
+                          " --user-data-dir=" +
+                          profile.string() +
                           " --allow-file-access-from-files --virtual-time-budget=20000 --dump-dom file://" +
                           (f.d / "rep" / "harness.html").string() + " >" + (f.d / "dom.html").string() + " 2>" +
                           (f.d / "chromium.log").string();
@@ -333,6 +373,7 @@ TEST(App, HtmlReportRendersInChromium) {
   const std::size_t images = drawnImages(md, f.d / "rep");
   const std::string want = "tables=" + std::to_string(count(md, "\n|---")) + " images=" + std::to_string(images) +
                            " decoded=" + std::to_string(images);
-  EXPECT_NE(dom.find("<title>" + want + "</title>"), std::string::npos) << "want " << want << "\n" << dom.substr(0, 400);
+  EXPECT_NE(dom.find("<title>" + want + "</title>"), std::string::npos) << "want " << want << "\n"
+                                                                        << dom.substr(0, 400);
   EXPECT_GT(images, 0u);
 }

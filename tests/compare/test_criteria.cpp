@@ -35,12 +35,12 @@ TEST(JsonPath, DottedKeysAndWildcard) {
 TEST(Criteria, PassFailAndMissing) {
   TempDir d;
   writeFile(d / "c.yaml",
-             "# metric : bound\n"
-             "runs.kleefsman-uni-coarse.P1.vs_exp.peak_rel_error: {max: 0.5}\n"
-             "runs.kleefsman-uni-coarse.H2.vs_exp.nmae: {max: 0.2}\n"
-             "runs.*.H2.vs_exp.nmae: {min: 0.01}\n"
-             "runs.kleefsman-uni-coarse.P9.vs_exp.peak_rel_error: {max: 1}\n"
-             "runs.kleefsman-uni-coarse.P2.onset_time: {max: 1}\n");
+            "# metric : bound\n"
+            "runs.kleefsman-uni-coarse.P1.vs_exp.peak_rel_error: {max: 0.5}\n"
+            "runs.kleefsman-uni-coarse.H2.vs_exp.nmae: {max: 0.2}\n"
+            "runs.*.H2.vs_exp.nmae: {min: 0.01}\n"
+            "runs.kleefsman-uni-coarse.P9.vs_exp.peak_rel_error: {max: 1}\n"
+            "runs.kleefsman-uni-coarse.P2.onset_time: {max: 1}\n");
   auto c = readCriteria(d / "c.yaml");
   ASSERT_EQ(c.size(), 5u);
   EXPECT_EQ(c[0].line, 2);

@@ -121,7 +121,7 @@ void writeSphere(const fs::path& file, const Vec3& c, double r, int n) {
 }
 
 void writeMpsRun(const fs::path& dir, const std::string& probes_csv, const std::string& run_json,
-                   const std::vector<std::pair<double, std::vector<FixtureParticle>>>& frames) {
+                 const std::vector<std::pair<double, std::vector<FixtureParticle>>>& frames) {
   writeFile(dir / "probes.csv", probes_csv);
   writeFile(dir / "run.json", run_json);
   if (frames.empty()) return;
@@ -130,7 +130,8 @@ void writeMpsRun(const fs::path& dir, const std::string& probes_csv, const std::
     char name[64];
     std::snprintf(name, sizeof name, "vtk/particles_%05zu.vtu", k);
     writeVtu(dir / name, frames[k].second);
-    pvd += "    <DataSet timestep=\"" + std::to_string(frames[k].first) + "\" group=\"\" part=\"0\" file=\"" + name + "\"/>\n";
+    pvd += "    <DataSet timestep=\"" + std::to_string(frames[k].first) + "\" group=\"\" part=\"0\" file=\"" + name +
+           "\"/>\n";
   }
   pvd += "  </Collection>\n</VTKFile>\n";
   writeFile(dir / "particles.pvd", pvd);

@@ -36,21 +36,18 @@ struct FixtureParticle {
 
 /// A .vtu with point arrays pressure, velocity, type, free_surface, number_density and
 /// (if with_level) level, binary appended XML like `overmps run` writes.
-void writeVtu(const std::filesystem::path& file, const std::vector<FixtureParticle>& p,
-               bool with_level = true);
+void writeVtu(const std::filesystem::path& file, const std::vector<FixtureParticle>& p, bool with_level = true);
 
 /// A horizontal plane z = z0 over [x0, x1] x [y0, y1], n x n quads split into triangles;
 /// .vtp (XML) or .vtk (legacy) by the extension.
-void writePlane(const std::filesystem::path& file, double z0, double x0, double x1, double y0,
-                 double y1, int n);
+void writePlane(const std::filesystem::path& file, double z0, double x0, double x1, double y0, double y1, int n);
 
 /// A sphere of radius r about c (vtkSphereSource-like UV sphere), .vtp or .vtk.
 void writeSphere(const std::filesystem::path& file, const Vec3& c, double r, int n);
 
 /// A complete MPS run directory: probes.csv (given text), run.json (given text), and when
 /// frames is non-empty particles.pvd + vtk/particles_NNNNN.vtu at the given times.
-void writeMpsRun(const std::filesystem::path& dir, const std::string& probes_csv,
-                   const std::string& run_json,
-                   const std::vector<std::pair<double, std::vector<FixtureParticle>>>& frames = {});
+void writeMpsRun(const std::filesystem::path& dir, const std::string& probes_csv, const std::string& run_json,
+                 const std::vector<std::pair<double, std::vector<FixtureParticle>>>& frames = {});
 
 }  // namespace overmps::compare::testing

@@ -61,15 +61,18 @@ TEST(FoamCase, ReadsHeightsVolumeLogAndSurfaces) {
   writeFile(pp / "probes" / "0" / "p", probesHeader() + "0.001 1 2\n0.002 1000 2000\n");
   // H2: 5 probes at z = 0.1, 0.3, ... 0.9 (dz = 0.2): alpha 1 1 0.5 0 0 -> h = 2.5 * 0.2 = 0.5
   std::string hh;
-  for (int i = 0; i < 5; ++i) hh += "# Probe " + std::to_string(i) + " (0.992 0.5 " + std::to_string(0.1 + 0.2 * i) + ")\n";
+  for (int i = 0; i < 5; ++i)
+    hh += "# Probe " + std::to_string(i) + " (0.992 0.5 " + std::to_string(0.1 + 0.2 * i) + ")\n";
   hh += "#  Probe 0 1 2 3 4\n#  Time\n";
   writeFile(pp / "heightH2" / "0" / "alpha.water", hh + "0.001 1 1 0.5 0 0\n0.002 1 1 1 1 0\n");
-  writeFile(pp / "waterVolume" / "0" / "volFieldValue.dat",
-             "# Region : all\n# Cells : 10\n# Volume : 3.2\n# Time volIntegrate(alpha.water)\n0.00012 0.6754\n0.5 0.6750\n");
+  writeFile(
+      pp / "waterVolume" / "0" / "volFieldValue.dat",
+      "# Region : all\n# Cells : 10\n# Volume : 3.2\n# Time volIntegrate(alpha.water)\n0.00012 0.6754\n0.5 0.6750\n");
   writeFile(pp / "freeSurface" / "0.56" / "freeSurface.vtp", "");
   writeFile(pp / "freeSurface" / "0.54" / "freeSurface.vtp", "");
-  writeFile(c / "log.interFoam", "Time = 0.001\n\nExecutionTime = 1.5 s  ClockTime = 2 s\n\nTime = 0.002\n"
-                                  "ExecutionTime = 3.25 s  ClockTime = 4 s\n\nEnd\n");
+  writeFile(c / "log.interFoam",
+            "Time = 0.001\n\nExecutionTime = 1.5 s  ClockTime = 2 s\n\nTime = 0.002\n"
+            "ExecutionTime = 3.25 s  ClockTime = 4 s\n\nEnd\n");
   auto v = readVofCase(c);
   ASSERT_EQ(v.pressure.size(), 2u);
   EXPECT_DOUBLE_EQ(v.pressure.at("P2").v[1], 2000);
@@ -105,12 +108,14 @@ TEST(FoamCase, EmptyCaseReportsEverythingMissingAndAbsentDirThrows) {
 TEST(FoamCase, ReadsSolverInfoAndTheMeshCells) {
   TempDir d;
   auto c = d / "case";
-  const std::string head = "# Solver information\n# Time          \tp_rgh_solver    \tp_rgh_initial   \t"
-                           "p_rgh_final     \tp_rgh_iters     \tp_rgh_converged \n";
+  const std::string head =
+      "# Solver information\n# Time          \tp_rgh_solver    \tp_rgh_initial   \t"
+      "p_rgh_final     \tp_rgh_iters     \tp_rgh_converged \n";
   writeFile(c / "postProcessing/solverInfo/0/solverInfo.dat",
-            head + "0.00011999      \tGAMG\t1.0e+00\t1.7e-03\t1\ttrue\n"
-                   "0.000263965     \tGAMG\t1.5e-04\t4.2e-06\t2\ttrue\n"
-                   "0.000436705     \tGAMG\t9.1e-05\t1.6e-06\t9\ttrue\n");
+            head +
+                "0.00011999      \tGAMG\t1.0e+00\t1.7e-03\t1\ttrue\n"
+                "0.000263965     \tGAMG\t1.5e-04\t4.2e-06\t2\ttrue\n"
+                "0.000436705     \tGAMG\t9.1e-05\t1.6e-06\t9\ttrue\n");
   writeFile(c / "postProcessing/solverInfo/0.0004/solverInfo.dat",
             head + "0.0004\tGAMG\t1.0e-04\t1.0e-06\t4\ttrue\n0.0005\tGAMG\t1.0e-04\t1.0e-06\t3\tfalse\n");
   writeFile(c / "constant/polyMesh/owner",

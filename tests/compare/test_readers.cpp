@@ -93,13 +93,15 @@ TEST(ParticleFrames, PvdListsFramesAndVtuArraysAreRead) {
 
 TEST(ParticleFrames, LevelAbsentMeansCoarseAndCompositeMask) {
   TempDir d;
-  std::vector<FixtureParticle> p = {{{0.5, 0.5, 0.1}, 0, 1, 1}, {{0.5, 0.5, 0.1}, 0, 1, 1},
-                                    {{2.0, 0.5, 0.1}, 0, 1, 0}, {{0.5, 0.5, 0.1}, 2, 0, 0}};
+  std::vector<FixtureParticle> p = {
+      {{0.5, 0.5, 0.1}, 0, 1, 1}, {{0.5, 0.5, 0.1}, 0, 1, 1}, {{2.0, 0.5, 0.1}, 0, 1, 0}, {{0.5, 0.5, 0.1}, 2, 0, 0}};
   writeVtu(d / "nolevel.vtu", p, false);
   auto f = readVtu(d / "nolevel.vtu");
   for (int l : f.level) EXPECT_EQ(l, 0);
-  writeVtu(d / "level.vtu", {{{0.5, 0.5, 0.1}, 0, 1, 1}, {{0.55, 0.5, 0.1}, 0, 1, 0},
-                              {{2.0, 0.5, 0.1}, 0, 1, 0}, {{0.5, 0.5, 0.1}, 2, 0, 0}});
+  writeVtu(d / "level.vtu", {{{0.5, 0.5, 0.1}, 0, 1, 1},
+                             {{0.55, 0.5, 0.1}, 0, 1, 0},
+                             {{2.0, 0.5, 0.1}, 0, 1, 0},
+                             {{0.5, 0.5, 0.1}, 2, 0, 0}});
   auto g = readVtu(d / "level.vtu");
   Box ov{{0, 0, 0}, {1, 1, 1}};
   auto m = compositeFluidMask(g, &ov);
@@ -133,9 +135,9 @@ TEST(Experiment, SwapsH1AndH3AndReadsAllColumns) {
   TempDir d;
   // 13 columns; file-labelled H1 (col 10) = 0.11.., labelled H3 (col 12) = 0.33..
   writeFile(d / "exp.dat",
-             "Time (s) P1 (Pa) P2 (Pa) P3 (Pa) P4 (Pa) P5 (Pa) P6 (Pa) P7 (Pa) P8 (Pa) H1 (m) H2 (m) H3 (m) H4 (m)\n"
-             "0.0 1 2 3 4 5 6 7 8 0.11 0.22 0.33 0.44\n"
-             "0.001007 10 20 30 40 50 60 70 80 0.111 0.222 0.333 0.444\n \n");
+            "Time (s) P1 (Pa) P2 (Pa) P3 (Pa) P4 (Pa) P5 (Pa) P6 (Pa) P7 (Pa) P8 (Pa) H1 (m) H2 (m) H3 (m) H4 (m)\n"
+            "0.0 1 2 3 4 5 6 7 8 0.11 0.22 0.33 0.44\n"
+            "0.001007 10 20 30 40 50 60 70 80 0.111 0.222 0.333 0.444\n \n");
   auto e = readExperiment(d / "exp.dat");
   ASSERT_EQ(e.size(), 12u);
   EXPECT_DOUBLE_EQ(e.at("P1").v[1], 10);
@@ -175,8 +177,10 @@ TEST(HtmlReport, Base64AndTheMarkdownSubset) {
   EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
   TempDir d;
   writeFile(d / "a.png", "PNGDATA");
-  const std::string h = markdownToHtml("# T\n\n| a | b \\| c |\n|---|---|\n| 1 | **2** |\n\n- `x<y`\n\n"
-                                         "![pic](a.png)\n![gone](nope.png)\n", d, "t");
+  const std::string h = markdownToHtml(
+      "# T\n\n| a | b \\| c |\n|---|---|\n| 1 | **2** |\n\n- `x<y`\n\n"
+      "![pic](a.png)\n![gone](nope.png)\n",
+      d, "t");
   EXPECT_NE(h.find("<h1>T</h1>"), std::string::npos);
   EXPECT_NE(h.find("<tr><th>a</th><th>b | c</th></tr>"), std::string::npos) << h;
   EXPECT_NE(h.find("<tr><td>1</td><td><strong>2</strong></td></tr>"), std::string::npos) << h;

@@ -40,8 +40,8 @@ TEST(SurfaceDistance, ConcentricSpheresVtp) {
     for (int m = 0; m < 24; ++m) {
       double th = pi * (k + 0.37) / 12.5, ph = 2 * pi * (m + 0.21) / 24;
       double r = 0.4;
-      dist.push_back(sd.distance({1 + r * std::sin(th) * std::cos(ph), 0.5 + r * std::sin(th) * std::sin(ph),
-                                  0.5 + r * std::cos(th)}));
+      dist.push_back(sd.distance(
+          {1 + r * std::sin(th) * std::cos(ph), 0.5 + r * std::sin(th) * std::sin(ph), 0.5 + r * std::cos(th)}));
     }
   auto st = distanceStats(dist);
   // the polygonal sphere lies inside the true one by at most r (1 - cos(pi/48)) ~ 6.4e-4
@@ -62,7 +62,11 @@ TEST(SurfaceDistance, PercentileInterpolates) {
 
 TEST(DepthMap, ParticlesGiveVolumePerArea) {
   DepthGrid g;
-  g.x0 = 0; g.x1 = 1; g.y0 = 0; g.y1 = 1; g.cell = 0.5;
+  g.x0 = 0;
+  g.x1 = 1;
+  g.y0 = 0;
+  g.y1 = 1;
+  g.cell = 0.5;
   // a block of particles at spacing 0.05 filling x,y in [0,0.5], z in [0,0.2]: h = 0.2
   std::vector<Vec3> pos;
   std::vector<double> spc;
@@ -82,7 +86,11 @@ TEST(DepthMap, ParticlesGiveVolumePerArea) {
 TEST(DepthMap, ParticleFootprintIsSharedByArea) {
   // one particle of spacing 0.1 centred on the corner of four 0.1 cells: a quarter each
   DepthGrid g;
-  g.x0 = 0; g.x1 = 0.4; g.y0 = 0; g.y1 = 0.4; g.cell = 0.1;
+  g.x0 = 0;
+  g.x1 = 0.4;
+  g.y0 = 0;
+  g.y1 = 0.4;
+  g.cell = 0.1;
   auto m = depthFromParticles(g, {{0.2, 0.2, 0.05}}, {0.1});
   const double q = 0.1 * 0.1 * 0.1 / 4 / (0.1 * 0.1);
   EXPECT_NEAR(m.at(1, 1), q, 1e-12);
@@ -117,7 +125,7 @@ TEST(DepthMap, SurfaceDepthPlaneObstacleAndDifference) {
   auto m = depthFromSurface(g, pd, {box});
   EXPECT_EQ(g.nx(), 81);
   // (VTK stores the points as float: 1e-6 tolerance)
-  EXPECT_NEAR(m.at(0, 0), 0.3, 1e-6);   // one crossing: wet from the floor
+  EXPECT_NEAR(m.at(0, 0), 0.3, 1e-6);  // one crossing: wet from the floor
   EXPECT_NEAR(m.at(80, 24), 0.3, 1e-6);
   int i = static_cast<int>(0.74 / g.dx()), j = static_cast<int>(0.5 / g.dy());
   EXPECT_NEAR(m.at(i, j), 0.3 - 0.161, 1e-6);  // over the box: from its top
@@ -155,7 +163,9 @@ TEST(DepthMap, TwoLayersAreOneWetLayer) {
   both->SetPoints(pts);
   both->SetPolys(cells);
   DepthGrid g;
-  g.x1 = 1; g.y1 = 1; g.cell = 0.25;
+  g.x1 = 1;
+  g.y1 = 1;
+  g.cell = 0.25;
   auto m = depthFromSurface(g, both, {});
   EXPECT_NEAR(m.at(1, 2), 0.2, 1e-6);
 }

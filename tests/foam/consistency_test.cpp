@@ -69,8 +69,7 @@ Vec yamlVec(const YAML::Node& n) {
 
 void expectSame(const Vec& foam, const Vec& mps, const std::string& what) {
   ASSERT_EQ(foam.size(), mps.size()) << what;
-  for (size_t i = 0; i < foam.size(); ++i)
-    EXPECT_NEAR(foam[i], mps[i], 1e-9) << what << " component " << i;
+  for (size_t i = 0; i < foam.size(); ++i) EXPECT_NEAR(foam[i], mps[i], 1e-9) << what << " component " << i;
 }
 
 class Consistency : public ::testing::TestWithParam<std::string> {};
@@ -112,8 +111,7 @@ TEST_P(Consistency, FoamCaseEqualsMpsScene) {
   expectSame(get("gravity"), yamlVec(ph["gravity"]), "gravity");
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Consistency,
-                         ::testing::Values("kleefsman-uni-coarse.yaml", "kleefsman-uni-fine.yaml"),
+INSTANTIATE_TEST_SUITE_P(Scenes, Consistency, ::testing::Values("kleefsman-uni-coarse.yaml", "kleefsman-uni-fine.yaml"),
                          [](const auto& info) {
                            std::string n = info.param.substr(0, info.param.find('.'));
                            for (auto& c : n)
@@ -126,8 +124,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Consistency,
 TEST(Consistency, OneSourceOfNumbers) {
   const auto foam = readFoamParameters(kCase + "/caseParameters");
   std::vector<std::string> numbers;
-  for (const char* k : {"tankMax", "obstacleMin", "obstacleMax", "waterMin", "waterMax", "P1", "P5", "P8",
-                        "H1", "H2", "H3", "H4"})
+  for (const char* k :
+       {"tankMax", "obstacleMin", "obstacleMax", "waterMin", "waterMax", "P1", "P5", "P8", "H1", "H2", "H3", "H4"})
     for (double x : foam.at(k))
       if (x != 0.0 && x != 1.0 && x != 0.5) {  // too common to be telling
         std::ostringstream s;

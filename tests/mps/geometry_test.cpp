@@ -16,8 +16,10 @@ TEST(ParticleGenerator, FillsTheBlockAndLinesTheTank) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto& x = p.pos[i];
     EXPECT_LT(x.z(), 0.3) << "open top: nothing at or above the rim";
-    if (p.kind[i] == Kind::Fluid) EXPECT_TRUE(g.tank.containsOpen(x));
-    else EXPECT_FALSE(g.tank.containsOpen(x));
+    if (p.kind[i] == Kind::Fluid)
+      EXPECT_TRUE(g.tank.containsOpen(x));
+    else
+      EXPECT_FALSE(g.tank.containsOpen(x));
     if (p.kind[i] == Kind::Dummy) {
       ASSERT_GE(p.wall_ref[i], 0);
       EXPECT_EQ(p.kind[p.wall_ref[i]], Kind::Wall);

@@ -67,8 +67,7 @@ TEST(Operators, LaplacianOfAQuadraticIsExact) {
   Lattice lat;
   // phi = x^2 + 2 y^2 - z^2 + x y: Laplacian 2 + 4 - 2 = 4.
   std::vector<double> phi;
-  for (const auto& x : lat.parts.pos)
-    phi.push_back(x.x() * x.x() + 2 * x.y() * x.y() - x.z() * x.z() + x.x() * x.y());
+  for (const auto& x : lat.parts.pos) phi.push_back(x.x() * x.x() + 2 * x.y() * x.y() - x.z() * x.z() + x.x() * x.y());
   // The lattice's isotropy makes (7) exact only for the radially symmetric part; test it on
   // |x|^2, for which (7) with lambda of (8) gives 2d exactly, and on the full field loosely.
   std::vector<double> r2;

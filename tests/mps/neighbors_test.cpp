@@ -40,7 +40,7 @@ TEST_P(CellListDivisions, EqualsBruteForceOnRandomParticles) {
     ASSERT_EQ(sortedRow(fast, i), sortedRow(slow, i)) << "particle " << i;
     pairs += fast.of(i).size();
   }
-  EXPECT_GT(pairs, 10000u);  // the test exercises real neighbourhoods
+  EXPECT_GT(pairs, 10000u);    // the test exercises real neighbourhoods
   EXPECT_TRUE(fast.empty(0));  // need[0] == 0: no row
 }
 

@@ -10,8 +10,8 @@
 #include "regularisation/Collisions.hpp"
 #include "regularisation/DynamicStabilisation.hpp"
 #include "regularisation/ParticleShifting.hpp"
-#include "wall/WallGuard.hpp"
 #include "support/lattice.hpp"
+#include "wall/WallGuard.hpp"
 
 using namespace overmps;
 
@@ -214,7 +214,7 @@ TEST(Regularisers, ShiftingEvensOutAndKeepsTheSurface) {
   const Vec3 y0 = s.parts.pos[s.centre];
   rs.run(ParticleShifting(true, 2.0), 1e-3);
   const Vec3 d = s.parts.pos[s.centre] - y0;
-  EXPECT_LT(d.x(), 0.0);                      // tangentially back towards its place
+  EXPECT_LT(d.x(), 0.0);                              // tangentially back towards its place
   EXPECT_LT(std::abs(d.z()), 0.1 * std::abs(d.x()));  // hardly off the surface (measured 4 %)
   // plain Fickian shifting leaves free-surface particles where they are
   Lattice f = displacedAtTheSurface();
@@ -231,9 +231,9 @@ TEST(Regularisers, ShiftingEvensOutAndKeepsTheSurface) {
 TEST(WallGuard, PutsCentresBackAndRemovesOnlyTheMotionIntoTheFace) {
   Lattice l(kL0, 1, kRe);
   Particles p;
-  p.add(Vec3(0.2, 0.5, -0.1 * kL0), Kind::Fluid, Vec3(1.0, 0, -2.0));        // through the floor
-  p.add(Vec3(0.5, 0.5, 0.5), Kind::Fluid, Vec3(0, 0, -2.0));                 // free
-  p.add(Vec3(0.41, 0.5, 0.1), Kind::Fluid, Vec3(1.0, 0, -1.0));              // in the box, by x-min
+  p.add(Vec3(0.2, 0.5, -0.1 * kL0), Kind::Fluid, Vec3(1.0, 0, -2.0));  // through the floor
+  p.add(Vec3(0.5, 0.5, 0.5), Kind::Fluid, Vec3(0, 0, -2.0));           // free
+  p.add(Vec3(0.41, 0.5, 0.1), Kind::Fluid, Vec3(1.0, 0, -1.0));        // in the box, by x-min
   l.parts = p;
   l.index();
   const Box tank{Vec3::Zero(), Vec3::Ones()};

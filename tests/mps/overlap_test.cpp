@@ -151,7 +151,6 @@ TEST(PaperBand, VirtualNeighbourAtTheCentroidMakesTheLaplacianExactForALinearPre
   }
 }
 
-
 // The exchange's books (overlap/Exchange.hpp) on a front that enters the region through a
 // truncated face: overlap-overturn.yaml (coarse 0.05 m, fine 0.025 m, region [0, 1] x [0, 0.2]
 // x [0, 0.7], the front through x = 1.0 from about 0.5 s on) to 0.7 s, single thread (20 s of
@@ -187,8 +186,8 @@ std::vector<FaceBalance> runThroughFront(const std::string& exchange, double& dr
 TEST(Exchange, BirthsAndRemovalsBalanceTheCoarseFluxThroughEachFace) {
   double drift = 0;
   const auto faces = runThroughFront("flux", drift);
-  ASSERT_EQ(faces.size(), 2u);                 // x = 1.0 and z = 0.7
-  EXPECT_GT(faces[0].throughput, 8.0 * 100);   // the front came through x = 1.0 (measured 118 coarse)
+  ASSERT_EQ(faces.size(), 2u);                // x = 1.0 and z = 0.7
+  EXPECT_GT(faces[0].throughput, 8.0 * 100);  // the front came through x = 1.0 (measured 118 coarse)
   for (std::size_t f = 0; f < faces.size(); ++f)
     EXPECT_LE(std::abs(faces[f].imbalance), 0.02 * faces[f].throughput + 1.0) << "face " << f;
   EXPECT_LT(std::abs(drift), 0.05);  // the rest: coarse particles in the walls (measured 0.3 %)

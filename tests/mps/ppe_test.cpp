@@ -45,8 +45,7 @@ struct Block {
 
 /// The mixed source (9) of the block for a given divergence: (1 - gamma) rho/dt div
 /// - gamma rho/dt^2 (n - n0)/n0.
-std::vector<double> mixedSource(const Block& b, const std::vector<double>& div, double gamma, double dt,
-                                double rho) {
+std::vector<double> mixedSource(const Block& b, const std::vector<double>& div, double gamma, double dt, double rho) {
   std::vector<double> s(b.parts.size(), 0.0);
   for (std::size_t i = 0; i < s.size(); ++i)
     s[i] = (1 - gamma) * rho / dt * div[i] - gamma * rho / (dt * dt) * (b.parts.n[i] - b.c.n0) / b.c.n0;
@@ -273,7 +272,8 @@ TEST(CoarseCorrection, CoarseMatrixIsTheGalerkinProduct) {
     cc.restrictResidual(r.data());
     cc.solveCoarse();
     for (int i = 0; i < n; ++i)
-      EXPECT_NEAR(cc.correction(i), ec[i / 8], 1e-12 * ec.cwiseAbs().maxCoeff()) << i << (view.upper ? " upper" : " full");
+      EXPECT_NEAR(cc.correction(i), ec[i / 8], 1e-12 * ec.cwiseAbs().maxCoeff())
+          << i << (view.upper ? " upper" : " full");
     // The 7-point pattern again, on the 4^3 aggregates (upper: the diagonal and one side).
     EXPECT_EQ(cc.nonZeros(), view.upper ? 64 + 3 * 48 : 64 + 2 * 3 * 48);
   }
@@ -302,7 +302,8 @@ TEST(CoarseCorrection, TwoLevelCgNeedsFewerIterationsAndKeepsItsBits) {
     const auto two = cg.solve(view, b.data(), x.data(), tol, 2000, &cc);
     EXPECT_TRUE(two.converged);
     EXPECT_LT(two.iterations, jac.iterations / 2) << "Jacobi took " << jac.iterations;
-    const Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(b.data(), n) - a * Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+    const Eigen::VectorXd r =
+        Eigen::Map<const Eigen::VectorXd>(b.data(), n) - a * Eigen::Map<const Eigen::VectorXd>(x.data(), n);
     EXPECT_LE(r.norm(), 1.01 * tol * Eigen::Map<const Eigen::VectorXd>(b.data(), n).norm());
     xs.push_back(x);
   }

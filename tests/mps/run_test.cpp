@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 
 // Bound on the fine-volume drift of the overlapping dam break (run.json overlap.volume_drift.max_abs),
 // set from the measurement in the README (section "Overlapping MPS").
-constexpr double OVERLAP_DRIFT_BOUND = 0.15;  // measured 0.075 (paper band), 0.072 (buffer band): kleefsman-opt to 0.6 s
+constexpr double OVERLAP_DRIFT_BOUND =
+    0.15;  // measured 0.075 (paper band), 0.072 (buffer band): kleefsman-opt to 0.6 s
 
 namespace {
 using support::slurp;
@@ -46,8 +47,7 @@ fs::path runCase(const std::string& name, const std::string& scene, const std::s
 }
 
 /// Mean of a probe column over the last `window` seconds of the run.
-double meanOfLast(const std::map<std::string, std::vector<double>>& probes, const std::string& name,
-                  double window) {
+double meanOfLast(const std::map<std::string, std::vector<double>>& probes, const std::string& name, double window) {
   const auto& t = probes.at("time");
   const auto& v = probes.at(name);
   double sum = 0;
@@ -153,7 +153,10 @@ TEST(Cli, VersionAndRunJsonProvenance) {
     EXPECT_EQ(commit, "unknown");
   }
   ASSERT_EQ(run("run " + kCases + "/hydrostatic.yaml --out " + (dir / "out").string() +
-                    " --end-time 0.005 --threads 1 --set 'name=with space'", dir / "log"), 0) << slurp(dir / "log");
+                    " --end-time 0.005 --threads 1 --set 'name=with space'",
+                dir / "log"),
+            0)
+      << slurp(dir / "log");
   const auto p = nlohmann::json::parse(slurp(dir / "out" / "run.json"))["provenance"];
   EXPECT_EQ(p["version"], OVERMPS_VERSION);
   EXPECT_EQ(p["commit"], commit);
@@ -231,9 +234,10 @@ TEST(Physics, OverlapRegionInStillWaterStaysFull) {
 // offset is the Dirichlet surface's, so the test runs that method (under the default space
 // potential the floor reads +5 % with the shift: it has no offset to undo).
 TEST(Physics, BandPressureShiftLinesTheFineFloorUpWithRhoGH) {
-  const auto dir = runCase("hydrostatic-overlap-shift", "hydrostatic-overlap.yaml",
-                           "--end-time 1.0 --set overlap.band_pressure_shift=0.0125 --set numerics.free_surface=dirichlet"
-                           " --set numerics.artificial_viscosity=0 --set numerics.wall_distance=0");
+  const auto dir =
+      runCase("hydrostatic-overlap-shift", "hydrostatic-overlap.yaml",
+              "--end-time 1.0 --set overlap.band_pressure_shift=0.0125 --set numerics.free_surface=dirichlet"
+              " --set numerics.artificial_viscosity=0 --set numerics.wall_distance=0");
   ASSERT_FALSE(dir.empty());
   const double rgh = 1000.0 * 9.8 * (0.4 - 0.05);
   EXPECT_NEAR(meanOfLast(readProbes(dir / "probes.csv"), "floor", 0.1), rgh, 0.015 * rgh);

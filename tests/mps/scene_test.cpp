@@ -58,14 +58,15 @@ TEST(SceneLoader, ReadsTheKeysAndFillsDefaults) {
 }
 
 TEST(SceneLoader, OverridesApplyBeforeValidation) {
-  const auto s = loadSceneFromString(kGood, "good.yaml", {"resolution.spacing=0.025", "numerics.gamma=0.05",
-                                                          "fluid.0.max=[0.3, 0.5, 0.2]"});
+  const auto s = loadSceneFromString(
+      kGood, "good.yaml", {"resolution.spacing=0.025", "numerics.gamma=0.05", "fluid.0.max=[0.3, 0.5, 0.2]"});
   EXPECT_DOUBLE_EQ(s.spacing, 0.025);
   EXPECT_DOUBLE_EQ(s.numerics.gamma, 0.05);
   EXPECT_DOUBLE_EQ(s.fluid[0].max.x(), 0.3);
   EXPECT_THROW(loadSceneFromString(kGood, "good.yaml", {"resolution.spacing=-1"}), SceneError);
   // The PPE preconditioner: 0 is Jacobi alone, a coarse cell below one spacing is refused.
-  EXPECT_DOUBLE_EQ(loadSceneFromString(kGood, "good.yaml", {"numerics.ppe_coarse_cell=0"}).numerics.ppe_coarse_cell, 0.0);
+  EXPECT_DOUBLE_EQ(loadSceneFromString(kGood, "good.yaml", {"numerics.ppe_coarse_cell=0"}).numerics.ppe_coarse_cell,
+                   0.0);
   try {
     loadSceneFromString(kGood, "good.yaml", {"numerics.ppe_coarse_cell=0.5"});
     FAIL();
@@ -159,13 +160,20 @@ std::pair<std::vector<double>, double> probeValues(const SceneKey& k, double dfl
   using K = Range::Kind;
   const auto& r = k.range;
   switch (r.kind) {
-    case K::Positive: return {{0.0, -1.0}, dflt > 0 ? 1.1 * dflt : 1e-4};
-    case K::NonNegative: return {{-1e-3}, dflt > 0 ? 1.1 * dflt : 1e-4};
-    case K::Closed: return {{r.lo - 1, r.hi + 1}, std::floor((r.lo + r.hi) / 2) == dflt ? r.lo : std::floor((r.lo + r.hi) / 2)};
-    case K::Open: return {{r.lo, r.hi}, 0.25 * r.lo + 0.75 * r.hi};
-    case K::PositiveAtMost: return {{0.0, 2 * r.hi}, 0.5 * r.hi};
-    case K::ZeroOrAtLeast: return {{r.lo / 2, -1.0}, dflt == 0 ? r.lo : 0.0};
-    default: return {{}, dflt};
+    case K::Positive:
+      return {{0.0, -1.0}, dflt > 0 ? 1.1 * dflt : 1e-4};
+    case K::NonNegative:
+      return {{-1e-3}, dflt > 0 ? 1.1 * dflt : 1e-4};
+    case K::Closed:
+      return {{r.lo - 1, r.hi + 1}, std::floor((r.lo + r.hi) / 2) == dflt ? r.lo : std::floor((r.lo + r.hi) / 2)};
+    case K::Open:
+      return {{r.lo, r.hi}, 0.25 * r.lo + 0.75 * r.hi};
+    case K::PositiveAtMost:
+      return {{0.0, 2 * r.hi}, 0.5 * r.hi};
+    case K::ZeroOrAtLeast:
+      return {{r.lo / 2, -1.0}, dflt == 0 ? r.lo : 0.0};
+    default:
+      return {{}, dflt};
   }
 }
 }  // namespace
@@ -185,7 +193,8 @@ TEST(SceneKeys, EveryNumberIsCheckedAgainstItsRange) {
     const bool isInt = std::holds_alternative<Field<int>>(k.value);
     if (!isInt && !std::holds_alternative<Field<double>>(k.value)) continue;
     if (k.range.kind == Range::Kind::Any) continue;
-    const double dflt = sceneKeyValue(k, k.required ? loadSceneFromString(kWithOverlap, "g.yaml") : defaultScene()).get<double>();
+    const double dflt =
+        sceneKeyValue(k, k.required ? loadSceneFromString(kWithOverlap, "g.yaml") : defaultScene()).get<double>();
     const auto [bad, good] = probeValues(k, dflt);
     for (double b : bad) {
       const std::string v = isInt ? std::to_string(long(b)) : text(b);
@@ -228,10 +237,10 @@ TEST(SceneKeys, ModesAreWordsOfTheTable) {
 
 TEST(SceneKeys, TheResolvedSceneLoadsBackToItself) {
   // Non-default values in every section, so that a key the loader skipped would show.
-  const std::vector<std::string> sets{"physics.density=998", "geometry.tank.open_top=false", "time.courant=0.3",
-                                      "output.checkpoint_steps=7", "numerics.gamma=0.02",
-                                      "numerics.gradient=difference", "numerics.wall_layers=4",
-                                      "overlap.band=paper", "overlap.chi0=0.4", "overlap.max_dt=2e-4"};
+  const std::vector<std::string> sets{
+      "physics.density=998", "geometry.tank.open_top=false", "time.courant=0.3",       "output.checkpoint_steps=7",
+      "numerics.gamma=0.02", "numerics.gradient=difference", "numerics.wall_layers=4", "overlap.band=paper",
+      "overlap.chi0=0.4",    "overlap.max_dt=2e-4"};
   auto first = sceneToJson(loadSceneFromString(kWithOverlap, "good.yaml", sets));
   first.erase("file");
   const auto again = sceneToJson(loadSceneFromString(first.dump(), "resolved.yaml"));

@@ -2,10 +2,10 @@
 #include <gtest/gtest.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkSmartPointer.h>
-#include <vtkPoints.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 

@@ -141,11 +141,13 @@ Scene testScene(const std::string& name) {
 
 struct RestartCase {
   const char* scene;
-  int n, k;        // steps in all, steps before the checkpoint
-  bool births;     // births and removals on both sides of the checkpoint (asserted)
+  int n, k;     // steps in all, steps before the checkpoint
+  bool births;  // births and removals on both sides of the checkpoint (asserted)
 };
 
-void PrintTo(const RestartCase& c, std::ostream* os) { *os << c.scene << ", " << c.k << " + " << c.n - c.k << " steps"; }
+void PrintTo(const RestartCase& c, std::ostream* os) {
+  *os << c.scene << ", " << c.k << " + " << c.n - c.k << " steps";
+}
 
 // Runs a scene for n steps without a break and, from a second simulation of the same scene,
 // k steps, a checkpoint, a third simulation restored from it, n - k steps. The sort interval
@@ -195,7 +197,8 @@ TEST_P(Restart, RepeatsTheContinuousRunBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, Restart,
                          ::testing::Values(RestartCase{"hydrostatic.yaml", 40, 17, false},
-                                           RestartCase{"hydrostatic-overlap.yaml", 50, 31, false},  // still water: the buffer band births none
+                                           RestartCase{"hydrostatic-overlap.yaml", 50, 31,
+                                                       false},  // still water: the buffer band births none
                                            RestartCase{"dam-break-overlap", 60, 50, true}),
                          [](const auto& info) {
                            std::string s = info.param.scene;
@@ -212,8 +215,8 @@ TEST(Restart, RefusesACheckpointOfAnotherScene) {
   CheckpointWriter w;
   b.save(w);
   w.save(dir / "checkpoint.bin");
-  for (const auto& other : {loadScene(cases + "/hydrostatic-overlap.yaml"),
-                            loadScene(cases + "/hydrostatic.yaml", {"time.courant=0.3"})}) {
+  for (const auto& other :
+       {loadScene(cases + "/hydrostatic-overlap.yaml"), loadScene(cases + "/hydrostatic.yaml", {"time.courant=0.3"})}) {
     Simulation c(other);
     CheckpointReader r(dir / "checkpoint.bin");
     try {
@@ -264,13 +267,13 @@ output:
   EXPECT_EQ(ok.checkpoint_wall_s, 0.0);
   EXPECT_EQ(loadSceneFromString(head + "  vtk_interval: 0.1\n", "keys.yaml").checkpoint_wall_s, 60.0)
       << "the default: every minute of wall time";
-  for (const auto& [line, key] : std::vector<std::pair<std::string, std::string>>{
-           {"  checkpoint_steps: -1\n", "output.checkpoint_steps"},
-           {"  checkpoint_steps: 2.5\n", "output.checkpoint_steps"},
-           {"  checkpoint_steps: ten\n", "output.checkpoint_steps"},
-           {"  checkpoint_wall_s: -5\n", "output.checkpoint_wall_s"},
-           {"  checkpoint_wall_s: .inf\n", "output.checkpoint_wall_s"},
-           {"  checkpoint_wal_s: 5\n", "output.checkpoint_wal_s"}}) {
+  for (const auto& [line, key] :
+       std::vector<std::pair<std::string, std::string>>{{"  checkpoint_steps: -1\n", "output.checkpoint_steps"},
+                                                        {"  checkpoint_steps: 2.5\n", "output.checkpoint_steps"},
+                                                        {"  checkpoint_steps: ten\n", "output.checkpoint_steps"},
+                                                        {"  checkpoint_wall_s: -5\n", "output.checkpoint_wall_s"},
+                                                        {"  checkpoint_wall_s: .inf\n", "output.checkpoint_wall_s"},
+                                                        {"  checkpoint_wal_s: 5\n", "output.checkpoint_wal_s"}}) {
     try {
       loadSceneFromString(head + line, "keys.yaml");
       ADD_FAILURE() << "accepted " << line;

@@ -131,9 +131,7 @@ TEST_P(BadScene, ExitsTwoNamingTheFaultAndWritesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadScene, testing::ValuesIn(allCases()),
-                         [](const testing::TestParamInfo<Case>& i) {
-                           return replaceAll(i.param.name, "-", "_");
-                         });
+                         [](const testing::TestParamInfo<Case>& i) { return replaceAll(i.param.name, "-", "_"); });
 
 // The expectations cannot quietly degrade: a fault in the scene names the file and a line
 // (except an empty scene, which has none) or the --set override, an output fault names the
@@ -166,8 +164,8 @@ TEST(Footprint, ParticleCountsMatchTheGenerator) {
   for (const char* name : {"hydrostatic", "kleefsman-uni-coarse", "kleefsman-opt"}) {
     const Scene s = loadScene(std::string(OVERMPS_CASES) + "/" + name + ".yaml");
     const auto f = estimateFootprint(s, s.spacing, std::nullopt);
-    const auto p = generateParticles({s.tank, s.open_top, s.obstacles, s.fluid, s.spacing,
-                                      s.numerics.wall_layers, std::nullopt});
+    const auto p =
+        generateParticles({s.tank, s.open_top, s.obstacles, s.fluid, s.spacing, s.numerics.wall_layers, std::nullopt});
     EXPECT_EQ(f.fluid, double(p.count(Kind::Fluid))) << name;
     EXPECT_NEAR(f.wall, double(p.count(Kind::Wall)), 0.02 * f.wall) << name;
     EXPECT_NEAR(f.dummy, double(p.count(Kind::Dummy)), 0.02 * f.dummy) << name;
@@ -185,13 +183,11 @@ TEST(Footprint, FineLevelMatchesTheGenerator) {
   Box clip = o.region;
   clip.min.array() -= s.numerics.wall_layers * o.spacing;
   clip.max.array() += s.numerics.wall_layers * o.spacing;
-  const auto p = generateParticles({s.tank, s.open_top, s.obstacles, s.fluid, o.spacing,
-                                    s.numerics.wall_layers, clip});
+  const auto p = generateParticles({s.tank, s.open_top, s.obstacles, s.fluid, o.spacing, s.numerics.wall_layers, clip});
   double inRegion = 0;
   for (std::size_t i = 0; i < p.size(); ++i) inRegion += p.kind[i] == Kind::Fluid && o.region.contains(p.pos[i]);
   EXPECT_EQ(f.fluid, inRegion);
-  EXPECT_NEAR(f.wall + f.dummy, double(p.count(Kind::Wall) + p.count(Kind::Dummy)),
-              0.05 * (f.wall + f.dummy));
+  EXPECT_NEAR(f.wall + f.dummy, double(p.count(Kind::Wall) + p.count(Kind::Dummy)), 0.05 * (f.wall + f.dummy));
 }
 
 }  // namespace

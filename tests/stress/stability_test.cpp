@@ -68,17 +68,17 @@ TEST(StillWater, CoarseStaysAtRestForTenSeconds) {
 // numerics.collision_distance = 0.75 it holds the 10 s (0.26 m/s, floor standard deviation
 // 16.6 Pa).
 TEST(StillWater, CoarseAtTwoMillisecondsHoldsOrStopsCleanly) {
-  const auto r = runScene("still-coarse-2ms", kCases + "/hydrostatic.yaml", "--end-time 10 --set output.vtk_interval=0");
+  const auto r =
+      runScene("still-coarse-2ms", kCases + "/hydrostatic.yaml", "--end-time 10 --set output.vtk_interval=0");
   expectStillWater(r, false, kCoarse);
 }
 
 // 0.025 m (16 layers) in a tank of half the length and width (still-water-fine.yaml), step
-// 1 ms. Defaults: see docs/validation.md. Plain method: the largest speed grows from 0.07 m/s (0.5 s) to 0.19 m/s (1.5 s), then the
-// column collapses as at 2 ms above: the first particle is through the floor at 2.030 s, the
-// run stops at 2.046 s (308 in walls). 24 s of CPU. With a 0.5 ms step it collapses at 2.2 s;
-// in hydrostatic.yaml's full tank at 0.025 m the speed reaches 0.66 m/s at 3 s. With
-// numerics.collision_distance = 0.75 it holds the 10 s: 0.27 m/s, floor -1.4 % with a
-// standard deviation of 20.5 Pa, level within 0.025 m, 8 in walls 0.003 m deep (132 s of CPU).
+// 1 ms. Defaults: see docs/validation.md. Plain method: the largest speed grows from 0.07 m/s (0.5 s) to 0.19 m/s (1.5
+// s), then the column collapses as at 2 ms above: the first particle is through the floor at 2.030 s, the run stops
+// at 2.046 s (308 in walls). 24 s of CPU. With a 0.5 ms step it collapses at 2.2 s; in hydrostatic.yaml's full tank at
+// 0.025 m the speed reaches 0.66 m/s at 3 s. With numerics.collision_distance = 0.75 it holds the 10 s: 0.27 m/s, floor
+// -1.4 % with a standard deviation of 20.5 Pa, level within 0.025 m, 8 in walls 0.003 m deep (132 s of CPU).
 TEST(StillWater, FineHoldsOrStopsCleanly) {
   const auto r = runScene("still-fine", kScenes + "/still-water-fine.yaml", "");
   expectStillWater(r, false, kCoarse);
@@ -136,9 +136,9 @@ class DamBreakStep : public ::testing::TestWithParam<StepCase> {};
 // (measured 0.6 l0).
 TEST_P(DamBreakStep, BoundedOrStopsCleanly) {
   const auto& c = GetParam();
-  const auto r = runScene(std::string("step-") + c.name, kScenes + "/dambreak-05.yaml",
-                          "--set time.courant=" + std::to_string(c.courant) +
-                              " --set time.max_dt=" + std::to_string(c.max_dt));
+  const auto r =
+      runScene(std::string("step-") + c.name, kScenes + "/dambreak-05.yaml",
+               "--set time.courant=" + std::to_string(c.courant) + " --set time.max_dt=" + std::to_string(c.max_dt));
   SCOPED_TRACE(c.measured);
   expectCleanRun(r, 0.5, kSane);
   if (c.clean) {

@@ -15,12 +15,8 @@ enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2 };
 struct Box {
   Vec3 min = Vec3::Zero();
   Vec3 max = Vec3::Zero();
-  bool contains(const Vec3& p) const {
-    return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
-  }
-  bool containsOpen(const Vec3& p) const {
-    return (p.array() > min.array()).all() && (p.array() < max.array()).all();
-  }
+  bool contains(const Vec3& p) const { return (p.array() >= min.array()).all() && (p.array() <= max.array()).all(); }
+  bool containsOpen(const Vec3& p) const { return (p.array() > min.array()).all() && (p.array() < max.array()).all(); }
   Vec3 size() const { return max - min; }
   double volume() const { return size().prod(); }
 };

@@ -13,8 +13,8 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
-Level::Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics,
-             const Box& bounds, Methods methods)
+Level::Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics, const Box& bounds,
+             Methods methods)
     : parts_(std::move(particles)),
       c_(LevelConstants::make(spacing, numerics.re_number_density, numerics.re_laplacian)),
       phys_(physics),
@@ -206,8 +206,7 @@ PpeStats Level::solvePressure(double dt) {
   // so that the pressure answering a velocity jump does not grow as 1/dt.
   double dtSource = dt;
   if (num_.pressure_wave_speed > 0) dtSource = std::max(dt, c_.l0 / num_.pressure_wave_speed);
-  m_.source->compute(SourceInput{parts_, nl_, c_, pairw_, rowIdx_, unknown_, dtSource, phys_.density, spp},
-                     source_);
+  m_.source->compute(SourceInput{parts_, nl_, c_, pairw_, rowIdx_, unknown_, dtSource, phys_.density, spp}, source_);
   PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, source_};
   pb.mirror_solids = m_.wall->mirrorsSolids();
   pb.space_potential = spp ? num_.space_potential_scale : 0.0;
@@ -228,8 +227,10 @@ PpeStats Level::solvePressure(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (has_fixed_ && fixed_[i]) continue;
-    if (!unknown_[i]) parts_.p[i] = 0.0;
-    else if (clamp && parts_.p[i] < 0) parts_.p[i] = 0.0;
+    if (!unknown_[i])
+      parts_.p[i] = 0.0;
+    else if (clamp && parts_.p[i] < 0)
+      parts_.p[i] = 0.0;
   }
   m_.wall->assign(parts_, nl_, c_, need_, phys_.density, phys_.gravity);
   return st;

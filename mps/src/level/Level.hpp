@@ -21,8 +21,8 @@ class CheckpointReader;
 
 /// Wall-clock seconds spent in each phase of the step, summed over the run.
 struct PhaseTimes {
-  double explicit_s = 0, neighbors_s = 0, density_surface_s = 0, ppe_assembly_s = 0,
-         ppe_solve_s = 0, correction_s = 0, regularisation_s = 0;
+  double explicit_s = 0, neighbors_s = 0, density_surface_s = 0, ppe_assembly_s = 0, ppe_solve_s = 0, correction_s = 0,
+         regularisation_s = 0;
 };
 
 /// J: what each phase of a step changed in the fluid's kinetic plus potential energy
@@ -60,8 +60,8 @@ class Level {
     std::vector<std::unique_ptr<Regulariser>> regularisers;
     std::unique_ptr<WallPressure> wall;
   };
-  Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics,
-        const Box& bounds, Methods methods);
+  Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics, const Box& bounds,
+        Methods methods);
 
   /// Neighbour lists, number density and surface flags of the initial state.
   void prepare();
@@ -126,7 +126,7 @@ class Level {
   bool has_fixed_ = false;
   // Scratch kept from step to step (no allocation per step); every one is rewritten before it
   // is read in a step, so none of it is part of a checkpoint.
-  Particles spare_;  // the reordering by cell
+  Particles spare_;                              // the reordering by cell
   std::vector<std::int32_t> fluidIdx_, rowIdx_;  // the fluid; the particles with a row
   std::vector<double> source_, vweight_, vpressure_, pself_;
   std::vector<double> pairw_;  // W(|r_j - r_i|) per neighbour-list entry, at this step's r*

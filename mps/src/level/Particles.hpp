@@ -13,11 +13,11 @@ class CheckpointReader;
 struct Particles {
   std::vector<Vec3> pos;
   std::vector<Vec3> vel;
-  std::vector<double> p;        ///< pressure, Pa (gauge)
-  std::vector<double> n;        ///< particle number density
+  std::vector<double> p;  ///< pressure, Pa (gauge)
+  std::vector<double> n;  ///< particle number density
   std::vector<Kind> kind;
-  std::vector<std::uint8_t> surface;  ///< 1: free-surface particle (Dirichlet p = 0)
-  std::vector<std::int32_t> wall_ref; ///< dummy: index of the wall particle whose pressure it takes
+  std::vector<std::uint8_t> surface;   ///< 1: free-surface particle (Dirichlet p = 0)
+  std::vector<std::int32_t> wall_ref;  ///< dummy: index of the wall particle whose pressure it takes
 
   std::size_t size() const { return pos.size(); }
   void add(const Vec3& x, Kind k, const Vec3& v = Vec3::Zero());

@@ -9,8 +9,7 @@ namespace overmps {
 
 CellList::CellList(const Box& bounds, double cutoff, int divisions)
     : origin_(bounds.min), cutoff_(cutoff), cellSize_(cutoff / std::max(1, divisions)) {
-  for (int a = 0; a < 3; ++a)
-    dims_[a] = std::max(1, int(std::ceil((bounds.max[a] - bounds.min[a]) / cellSize_)));
+  for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, int(std::ceil((bounds.max[a] - bounds.min[a]) / cellSize_)));
 }
 
 void CellList::bin(const std::vector<Vec3>& pos) {
@@ -28,8 +27,7 @@ void CellList::bin(const std::vector<Vec3>& pos) {
   for (std::size_t i = 0; i < n; ++i) sorted_[fill_[cellOfParticle_[i]]++] = std::int32_t(i);
 }
 
-void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need,
-                     NeighborList& out) {
+void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need, NeighborList& out) {
   const std::size_t n = pos.size();
   sortedPos_.resize(n);
 #pragma omp parallel for schedule(static)
@@ -107,8 +105,7 @@ void CellList::build(const std::vector<Vec3>& pos, const std::vector<std::uint8_
                   chunks_[c].size * sizeof(std::int32_t));
 }
 
-void CellList::markNearSeeds(const std::vector<std::uint8_t>& seed,
-                             const std::vector<std::uint8_t>& candidate,
+void CellList::markNearSeeds(const std::vector<std::uint8_t>& seed, const std::vector<std::uint8_t>& candidate,
                              std::vector<std::uint8_t>& need) {
   const std::size_t cells = cellCount();
   // Cells holding a seed, dilated by the reach along x, then y, then z (separably: a box).
@@ -146,8 +143,8 @@ void CellList::markNearSeeds(const std::vector<std::uint8_t>& seed,
     if (candidate[i] && near[cellOfParticle_[i]]) need[i] = 1;
 }
 
-void bruteForceNeighbors(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need,
-                         double cutoff, NeighborList& out) {
+void bruteForceNeighbors(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need, double cutoff,
+                         NeighborList& out) {
   const std::size_t n = pos.size();
   out.start.assign(n + 1, 0);
   out.index.clear();

@@ -85,7 +85,7 @@ class CellList {
 };
 
 /// Reference O(N^2) search, for tests.
-void bruteForceNeighbors(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need,
-                         double cutoff, NeighborList& out);
+void bruteForceNeighbors(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& need, double cutoff,
+                         NeighborList& out);
 
 }  // namespace overmps

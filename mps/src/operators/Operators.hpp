@@ -25,8 +25,7 @@ struct Stored {
 };
 
 /// Particle number density:  n_i = sum_j W(|r_j - r_i|).
-inline double numberDensity(const std::vector<Vec3>& x, const NeighborList& nl, const Kernel& w,
-                            std::size_t i) {
+inline double numberDensity(const std::vector<Vec3>& x, const NeighborList& nl, const Kernel& w, std::size_t i) {
   double n = 0;
   for (auto j : nl.of(i)) n += w((x[j] - x[i]).norm());
   return n;
@@ -48,15 +47,15 @@ double divergence(const std::vector<Vec3>& x, const std::vector<Vec3>& v, const 
   }
   return LevelConstants::d / c.n0 * s;
 }
-inline double divergence(const std::vector<Vec3>& x, const std::vector<Vec3>& v,
-                         const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+inline double divergence(const std::vector<Vec3>& x, const std::vector<Vec3>& v, const NeighborList& nl,
+                         const LevelConstants& c, std::size_t i) {
   return divergence(x, v, nl, c, i, FromKernel{c.w_n});
 }
 
 /// Laplacian of a vector field, eq. (7):
 ///   <lap phi>_i = 2d / (n0 lambda) sum_j (phi_j - phi_i) W(|r_j - r_i|).
-inline Vec3 laplacian(const std::vector<Vec3>& x, const std::vector<Vec3>& phi,
-                      const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+inline Vec3 laplacian(const std::vector<Vec3>& x, const std::vector<Vec3>& phi, const NeighborList& nl,
+                      const LevelConstants& c, std::size_t i) {
   Vec3 s = Vec3::Zero();
   for (auto j : nl.of(i)) s += (phi[j] - phi[i]) * c.w_lap((x[j] - x[i]).norm());
   return 2.0 * LevelConstants::d / (c.n0_lap * c.lambda) * s;
@@ -64,8 +63,8 @@ inline Vec3 laplacian(const std::vector<Vec3>& x, const std::vector<Vec3>& phi,
 
 /// Laplacian of a vector field, eq. (8), over the fluid neighbours only: the artificial
 /// viscosity damps particle-scale noise inside the water and must not add wall friction.
-inline Vec3 laplacianAmongFluid(const Particles& parts, const std::vector<Vec3>& phi,
-                                const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+inline Vec3 laplacianAmongFluid(const Particles& parts, const std::vector<Vec3>& phi, const NeighborList& nl,
+                                const LevelConstants& c, std::size_t i) {
   Vec3 s = Vec3::Zero();
   for (auto j : nl.of(i))
     if (parts.kind[j] == Kind::Fluid) s += (phi[j] - phi[i]) * c.w_lap((parts.pos[j] - parts.pos[i]).norm());
@@ -73,8 +72,8 @@ inline Vec3 laplacianAmongFluid(const Particles& parts, const std::vector<Vec3>&
 }
 
 /// Laplacian of a scalar field, eq. (7).
-inline double laplacian(const std::vector<Vec3>& x, const std::vector<double>& phi,
-                        const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+inline double laplacian(const std::vector<Vec3>& x, const std::vector<double>& phi, const NeighborList& nl,
+                        const LevelConstants& c, std::size_t i) {
   double s = 0;
   for (auto j : nl.of(i)) s += (phi[j] - phi[i]) * c.w_lap((x[j] - x[i]).norm());
   return 2.0 * LevelConstants::d / (c.n0_lap * c.lambda) * s;
@@ -82,8 +81,7 @@ inline double laplacian(const std::vector<Vec3>& x, const std::vector<double>& p
 
 /// Asymmetry vector of the neighbourhood, eq. (10):
 ///   F_i = d/n0 sum_j (r_j - r_i) / |r_j - r_i| W(|r_j - r_i|).
-inline Vec3 asymmetry(const std::vector<Vec3>& x, const NeighborList& nl, const LevelConstants& c,
-                      std::size_t i) {
+inline Vec3 asymmetry(const std::vector<Vec3>& x, const NeighborList& nl, const LevelConstants& c, std::size_t i) {
   Vec3 s = Vec3::Zero();
   for (auto j : nl.of(i)) {
     const Vec3 r = x[j] - x[i];

@@ -71,8 +71,7 @@ class CheckpointReader {
   explicit CheckpointReader(const std::filesystem::path& file);
   /// A payload held in memory (no header to check): a step's rollback. `name` stands for the
   /// file in messages.
-  CheckpointReader(const std::filesystem::path& name, std::string payload)
-      : file_(name), buf_(std::move(payload)) {}
+  CheckpointReader(const std::filesystem::path& name, std::string payload) : file_(name), buf_(std::move(payload)) {}
   /// The next section must be `t`.
   void tag(const char (&t)[5]);
   template <class T>

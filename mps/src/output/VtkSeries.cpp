@@ -39,8 +39,10 @@ void writeVtu(const std::filesystem::path& file, double time, const std::vector<
   for (auto* l : levels)
     for (std::size_t i = 0; i < l->size(); ++i) n += wanted(*l, i);
   vtkNew<vtkPoints> pts;
-  if (opt.float32) pts->SetDataTypeToFloat();
-  else pts->SetDataTypeToDouble();
+  if (opt.float32)
+    pts->SetDataTypeToFloat();
+  else
+    pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(vtkIdType(n));
   auto mk = [&](const char* name, vtkDataArray* arr, int comps) {
     arr->SetName(name);
@@ -85,9 +87,9 @@ void writeVtu(const std::filesystem::path& file, double time, const std::vector<
   verts->SetData(offsets, conn);
   grid->SetCells(VTK_VERTEX, verts);
   auto* pd = grid->GetPointData();
-  const std::pair<unsigned, vtkDataArray*> arrays[] = {
-      {kVtkPressure, pressure},        {kVtkVelocity, velocity},  {kVtkType, type.Get()},
-      {kVtkFreeSurface, surface.Get()}, {kVtkNumberDensity, density}, {kVtkLevel, level.Get()}};
+  const std::pair<unsigned, vtkDataArray*> arrays[] = {{kVtkPressure, pressure},     {kVtkVelocity, velocity},
+                                                       {kVtkType, type.Get()},       {kVtkFreeSurface, surface.Get()},
+                                                       {kVtkNumberDensity, density}, {kVtkLevel, level.Get()}};
   for (const auto& [bit, arr] : arrays)
     if (opt.fields & bit) pd->AddArray(arr);
   if (opt.fields & kVtkPressure) pd->SetActiveScalars("pressure");

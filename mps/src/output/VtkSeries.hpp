@@ -10,12 +10,10 @@ namespace overmps {
 
 /// What a frame holds (scene keys output.vtk_fields, vtk_types, vtk_precision).
 struct VtkOptions {
-  unsigned fields = kVtkAllFields;              ///< VtkField bits
+  unsigned fields = kVtkAllFields;  ///< VtkField bits
   unsigned types = vtkTypeBit(Kind::Fluid) | vtkTypeBit(Kind::Wall) | vtkTypeBit(Kind::Dummy);
-  bool float32 = false;                         ///< positions and real arrays as float32
-  static VtkOptions of(const Scene& s) {
-    return {s.vtk_fields, s.vtk_types, s.vtk_precision == VtkPrecision::Float32};
-  }
+  bool float32 = false;  ///< positions and real arrays as float32
+  static VtkOptions of(const Scene& s) { return {s.vtk_fields, s.vtk_types, s.vtk_precision == VtkPrecision::Float32}; }
 };
 
 /// The particle snapshots of a run: DIR/vtk/particles_NNNNN.vtu (VTK XML, binary, zlib) and

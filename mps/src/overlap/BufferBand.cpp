@@ -32,8 +32,7 @@ void BufferBand::afterSurface(Level& level) {
   }
 }
 
-bool BufferBand::prescribedPressure(const Level& level, std::vector<std::uint8_t>& fixed,
-                                    std::vector<double>& value) {
+bool BufferBand::prescribedPressure(const Level& level, std::vector<std::uint8_t>& fixed, std::vector<double>& value) {
   const auto& p = level.particles();
   const auto& active = level.active();
   fixed.assign(p.size(), 0);

@@ -22,8 +22,7 @@ class BufferBand : public BandModel {
   BufferBand(const ImaginaryCells& cells, double shift) : BandModel(cells), shift_(shift) {}
   void afterNeighbors(Level& level, double dt) override;
   void afterSurface(Level& level) override;
-  bool prescribedPressure(const Level& level, std::vector<std::uint8_t>& fixed,
-                          std::vector<double>& value) override;
+  bool prescribedPressure(const Level& level, std::vector<std::uint8_t>& fixed, std::vector<double>& value) override;
 
  private:
   /// The Dirichlet value handed to the fine PPE for a coarse pressure p: dry stays 0.

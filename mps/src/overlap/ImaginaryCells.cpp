@@ -169,8 +169,8 @@ void ImaginaryCells::load(CheckpointReader& r) {
   r.tag("OVLP");
   std::uint64_t cells;
   r.get(cells);
-  r.require(cells == centre_.size(), std::to_string(cells) + " imaginary cells, this region has " +
-                                         std::to_string(centre_.size()));
+  r.require(cells == centre_.size(),
+            std::to_string(cells) + " imaginary cells, this region has " + std::to_string(centre_.size()));
   for (int s = 0; s < 2; ++s) {
     r.get(p_[s]);
     r.get(chi_[s]);

@@ -61,7 +61,8 @@ void OverlapStepper::record(double time, double initial_volume) {
   stats_.fluid_max = std::max(stats_.fluid_max, nf);
   const double drift = volumeDrift();
   // While only a trickle has entered the region the ratio means little.
-  if (cells_.coarseVolumeInRegion() > 0.05 * initial_volume) stats_.drift_max = std::max(stats_.drift_max, std::abs(drift));
+  if (cells_.coarseVolumeInRegion() > 0.05 * initial_volume)
+    stats_.drift_max = std::max(stats_.drift_max, std::abs(drift));
   if (stats_.history.empty() || time >= stats_.history.back()[0] + 0.01 - 1e-12) {
     stats_.history.push_back({time, double(nf), double(stats_.births), double(stats_.removals), drift});
     const double vc = std::pow(coarse_.spacing(), 3), vf = std::pow(cells_.spacing(), 3);

@@ -19,7 +19,7 @@ struct OverlapStats {
   long substeps = 0;
   long births = 0, removals = 0;
   std::size_t fluid_initial = 0, fluid_max = 0;
-  double drift_max = 0;  ///< max |V_fine - V_coarse,region| / V_coarse,region
+  double drift_max = 0;                        ///< max |V_fine - V_coarse,region| / V_coarse,region
   std::vector<std::array<double, 5>> history;  ///< t, fine fluid, births, removals, drift
   /// Per history row and side of the region (Exchange): t, side, the coarse water in and out
   /// and the fine water born and removed since the last row (m3), what the fine level owes

@@ -7,8 +7,8 @@ namespace overmps {
 /// The missing part of particle i's neighbourhood under kernel w: its weight n0 - sum_j W_ij
 /// and its weighted centroid, offset delta = -sum_j r_ij W_ij / (n0 - sum_j W_ij) from x_i
 /// (a full lattice has sum_j r_ij W_ij = 0).
-static double missingPart(const Particles& p, const NeighborList& nl, const Kernel& w, double n0,
-                          std::size_t i, Vec3& delta) {
+static double missingPart(const Particles& p, const NeighborList& nl, const Kernel& w, double n0, std::size_t i,
+                          Vec3& delta) {
   double n = 0;
   Vec3 s = Vec3::Zero();
   for (auto j : nl.of(i)) {

@@ -67,8 +67,7 @@ void CoarseCorrection::setup(const CsrView& a, const std::vector<int>& start) {
   }
   // Symmetric: the compressed rows are also its compressed columns; the factorization reads
   // the lower triangle of those columns, which upper rows provide.
-  const Eigen::Map<const Eigen::SparseMatrix<double>> ac(m, m, outer_[m], outer_.data(), inner_.data(),
-                                                         value_.data());
+  const Eigen::Map<const Eigen::SparseMatrix<double>> ac(m, m, outer_[m], outer_.data(), inner_.data(), value_.data());
   ldlt_.compute(ac);
   rc_.resize(m);
   ec_.resize(m);

@@ -30,8 +30,8 @@ class CoarseCorrection {
   long nonZeros() const { return long(value_.size()); }
 
  private:
-  std::vector<int> start_, of_row_;          // aggregate of each row
-  std::vector<int> outer_, inner_;           // A_c in compressed rows (= columns: symmetric)
+  std::vector<int> start_, of_row_;  // aggregate of each row
+  std::vector<int> outer_, inner_;   // A_c in compressed rows (= columns: symmetric)
   std::vector<double> value_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::VectorXd rc_, ec_;

@@ -18,8 +18,8 @@ double total(const std::vector<double>& part) {
 }
 }  // namespace
 
-JacobiCg::Result JacobiCg::solve(const CsrView& a, const double* b, double* x, double tolerance,
-                                 int max_iterations, CoarseCorrection* coarse) {
+JacobiCg::Result JacobiCg::solve(const CsrView& a, const double* b, double* x, double tolerance, int max_iterations,
+                                 CoarseCorrection* coarse) {
   Result res;
   const int n = a.rows;
   if (n == 0) return res;

@@ -11,7 +11,7 @@ class CoarseCorrection;
 /// A symmetric positive definite matrix in compressed rows (a view; the caller owns the arrays).
 struct CsrView {
   int rows = 0;
-  const int* start = nullptr;   ///< row r holds entries start[r] .. start[r+1)
+  const int* start = nullptr;  ///< row r holds entries start[r] .. start[r+1)
   const int* column = nullptr;
   const double* value = nullptr;
   const double* diagonal = nullptr;  ///< a_rr, for the preconditioner

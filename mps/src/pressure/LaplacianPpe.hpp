@@ -24,8 +24,11 @@ class LaplacianPpe : public PressureSolver {
   /// alone.
   LaplacianPpe(double compressibility, double tolerance, int max_iterations, double coarse_cell = 0,
                double coarse_size = 2000)
-      : kappa_(compressibility), tol_(tolerance), max_iter_(max_iterations),
-        coarse_cell_(coarse_cell), coarse_size_(coarse_size) {}
+      : kappa_(compressibility),
+        tol_(tolerance),
+        max_iter_(max_iterations),
+        coarse_cell_(coarse_cell),
+        coarse_size_(coarse_size) {}
   PpeStats solve(const PpeProblem& problem, std::vector<double>& p) override;
 
   /// The assembled matrix, expanded from its stored upper part, and the right-hand side of the

@@ -6,17 +6,16 @@
 
 namespace overmps {
 
-PressureGradient::PressureGradient(Gradient form, bool correction, double threshold,
-                                   SolidNeighbours solids, const Vec3& rho_g, bool space_potential)
+PressureGradient::PressureGradient(Gradient form, bool correction, double threshold, SolidNeighbours solids,
+                                   const Vec3& rho_g, bool space_potential)
     : correction_(correction), solids_(solids), spp_(space_potential), rho_g_(rho_g), threshold_(threshold) {
-  ref_ = form == Gradient::Minimum ? Reference::Minimum
+  ref_ = form == Gradient::Minimum      ? Reference::Minimum
          : form == Gradient::Difference ? Reference::Self
                                         : Reference::Negative;
 }
 
 std::pair<Vec3, double> PressureGradient::atmosphere(const Particles& parts, const NeighborList& nl,
-                                                     const LevelConstants& c, const double* w,
-                                                     std::size_t i) const {
+                                                     const LevelConstants& c, const double* w, std::size_t i) const {
   if (!spp_ || parts.n[i] >= c.n0) return {Vec3::Zero(), 0.0};
   const auto& x = parts.pos;
   const auto row = nl.of(i);
@@ -28,9 +27,8 @@ std::pair<Vec3, double> PressureGradient::atmosphere(const Particles& parts, con
   return {-0.5 * c.l0 / len * centroid, weight};
 }
 
-void PressureGradient::prepare(const Particles& parts, const NeighborList& nl,
-                               const LevelConstants& c, const std::vector<double>& pair_w,
-                               const std::vector<std::int32_t>& fluid) {
+void PressureGradient::prepare(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
+                               const std::vector<double>& pair_w, const std::vector<std::int32_t>& fluid) {
   if (!correction_) return;
   m_.resize(parts.size());
   const double full = c.n0 / LevelConstants::d;  // eigenvalues of the sum on a full lattice
@@ -66,9 +64,8 @@ void PressureGradient::prepare(const Particles& parts, const NeighborList& nl,
   corrected_count_ = count;
 }
 
-Vec3 PressureGradient::withReference(const Particles& parts, const NeighborList& nl,
-                                     const LevelConstants& c, const double* w, std::size_t i,
-                                     double p_ref) const {
+Vec3 PressureGradient::withReference(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
+                                     const double* w, std::size_t i, double p_ref) const {
   const auto& x = parts.pos;
   const auto row = nl.of(i);
   Vec3 s = Vec3::Zero();
@@ -87,8 +84,8 @@ Vec3 PressureGradient::withReference(const Particles& parts, const NeighborList&
   return LevelConstants::d / c.n0 * s;
 }
 
-Vec3 PressureGradient::at(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
-                          const double* w, std::size_t i) const {
+Vec3 PressureGradient::at(const Particles& parts, const NeighborList& nl, const LevelConstants& c, const double* w,
+                          std::size_t i) const {
   const auto& p = parts.p;
   double ref = p[i];
   if (ref_ == Reference::Negative) {

@@ -42,11 +42,11 @@ class PressureGradient {
   void prepare(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
                const std::vector<double>& pair_w, const std::vector<std::int32_t>& fluid);
   /// The gradient at i with the scene's reference pressure.
-  Vec3 at(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
-          const double* w, std::size_t i) const;
+  Vec3 at(const Particles& parts, const NeighborList& nl, const LevelConstants& c, const double* w,
+          std::size_t i) const;
   /// The gradient at i with a given value in the p_ref slot (a truncated boundary's p_cell).
-  Vec3 withReference(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
-                     const double* w, std::size_t i, double p_ref) const;
+  Vec3 withReference(const Particles& parts, const NeighborList& nl, const LevelConstants& c, const double* w,
+                     std::size_t i, double p_ref) const;
   bool corrected() const { return correction_; }
   /// Particles whose C_i was usable at the last prepare() (for diagnostics and tests).
   long correctedCount() const { return corrected_count_; }

@@ -16,8 +16,8 @@ void MixedSource::compute(const SourceInput& in, std::vector<double>& s) const {
   for (long q = 0; q < rows; ++q) {
     const std::size_t i = std::size_t(in.rows[q]);
     if (!in.unknown[i]) continue;
-    const double div = ops::divergence(in.parts.pos, in.parts.vel, in.nl, in.c, i,
-                                       ops::Stored{in.pair_w.data() + in.nl.start[i]});
+    const double div =
+        ops::divergence(in.parts.pos, in.parts.vel, in.nl, in.c, i, ops::Stored{in.pair_w.data() + in.nl.start[i]});
     s[i] = (1.0 - gamma_) * rho / dt * div - gamma_ * rho / (dt * dt) * in.densityExcess(i) / n0;
   }
 }
@@ -50,9 +50,12 @@ void HighOrderSource::compute(const SourceInput& in, std::vector<double>& s) con
 
 std::unique_ptr<SourceTerm> makeSourceTerm(Source source, double gamma) {
   switch (source) {
-    case Source::HighOrder: return std::make_unique<HighOrderSource>(false);
-    case Source::HighOrderEcs: return std::make_unique<HighOrderSource>(true);
-    case Source::Mixed: break;
+    case Source::HighOrder:
+      return std::make_unique<HighOrderSource>(false);
+    case Source::HighOrderEcs:
+      return std::make_unique<HighOrderSource>(true);
+    case Source::Mixed:
+      break;
   }
   return std::make_unique<MixedSource>(gamma);
 }

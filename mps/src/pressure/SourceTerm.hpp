@@ -17,8 +17,8 @@ struct SourceInput {
   const Particles& parts;
   const NeighborList& nl;
   const LevelConstants& c;
-  const std::vector<double>& pair_w;       ///< W(|r_ij|) of every neighbour-list entry
-  const std::vector<std::int32_t>& rows;   ///< particles that get a PPE row
+  const std::vector<double>& pair_w;      ///< W(|r_ij|) of every neighbour-list entry
+  const std::vector<std::int32_t>& rows;  ///< particles that get a PPE row
   const std::vector<std::uint8_t>& unknown;
   double dt_source;  ///< the time scale of the source: the step, or longer (time-scale correction)
   double density;

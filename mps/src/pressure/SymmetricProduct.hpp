@@ -24,8 +24,8 @@ class SymmetricProduct {
 
  private:
   static constexpr int kBlocks = 8;
-  std::vector<int> lo_, hi_;                 // rows of block b: lo_[b] .. hi_[b)
-  std::vector<std::vector<double>> over_;    // block b's overflow: rows hi_[b] .. hi_[b] + size
+  std::vector<int> lo_, hi_;               // rows of block b: lo_[b] .. hi_[b)
+  std::vector<std::vector<double>> over_;  // block b's overflow: rows hi_[b] .. hi_[b] + size
 };
 
 }  // namespace overmps

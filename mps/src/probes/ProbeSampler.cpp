@@ -6,8 +6,7 @@
 namespace overmps {
 
 ProbeSampler::ProbeSampler(const Scene& scene)
-    : pressure_(scene.pressure_probes), height_(scene.height_probes),
-      radius_(scene.numerics.probe_radius) {
+    : pressure_(scene.pressure_probes), height_(scene.height_probes), radius_(scene.numerics.probe_radius) {
   if (scene.overlap) fine_region_ = scene.overlap->region;
 }
 

@@ -27,8 +27,7 @@ class ProbeSampler {
   void sample(const std::vector<const Level*>& levels, std::vector<double>& out) const;
   double pressureAt(const Level& level, const Vec3& x) const;
   /// Only fluid particles with zmin <= z < zmax count.
-  double heightAt(const Level& level, double x, double y, double zmin = -INFINITY,
-                  double zmax = INFINITY) const;
+  double heightAt(const Level& level, double x, double y, double zmin = -INFINITY, double zmax = INFINITY) const;
 
  private:
   std::vector<PressureProbe> pressure_;

@@ -16,18 +16,18 @@ struct RegulariseContext {
   Particles& parts;
   const NeighborList& nl;
   const LevelConstants& c;
-  const std::vector<std::int32_t>& fluid;   ///< indices of the fluid particles
-  const std::vector<std::uint8_t>* fixed;   ///< particles a coupling moves (left alone), or null
+  const std::vector<std::int32_t>& fluid;  ///< indices of the fluid particles
+  const std::vector<std::uint8_t>* fixed;  ///< particles a coupling moves (left alone), or null
   double dt;
-  double mass;   ///< of one particle, rho l0^3
+  double mass;  ///< of one particle, rho l0^3
   Vec3 gravity;
   std::vector<Vec3>& dv;  ///< scratch, one per particle
   std::vector<Vec3>& dx;  ///< scratch, one per particle
 };
 
 struct RegulariseStats {
-  long events = 0;     ///< pairs corrected, or particles shifted
-  double energy = 0;   ///< J: the change of the fluid's kinetic plus potential energy
+  long events = 0;    ///< pairs corrected, or particles shifted
+  double energy = 0;  ///< J: the change of the fluid's kinetic plus potential energy
 };
 
 /// Strategy that keeps particles apart or evenly spread, beside the pressure: collisions,

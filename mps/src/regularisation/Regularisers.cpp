@@ -32,8 +32,7 @@ double applyCorrection(RegulariseContext& ctx, bool move_with_velocity, bool cha
 std::vector<std::unique_ptr<Regulariser>> makeRegularisers(const Scene& scene) {
   const Numerics& n = scene.numerics;
   std::vector<std::unique_ptr<Regulariser>> r;
-  if (n.collision_distance > 0)
-    r.push_back(std::make_unique<Collisions>(n.collision_distance, n.restitution));
+  if (n.collision_distance > 0) r.push_back(std::make_unique<Collisions>(n.collision_distance, n.restitution));
   if (n.ds_distance > 0) r.push_back(std::make_unique<DynamicStabilisation>(n.ds_distance));
   if (n.shifting != Shifting::None)
     r.push_back(std::make_unique<ParticleShifting>(n.shifting == Shifting::Optimised, n.shifting_coefficient));

@@ -26,14 +26,19 @@ enum class WallModel { Ppe, Pushing, Neumann };             ///< numerics.wall_p
 enum class FreeSurface { Dirichlet, SpacePotential };       ///< numerics.free_surface
 enum class BandGradient { Difference, Conservative };       ///< overlap.gradient
 enum class VirtualNeighbour { Cell, Centroid };             ///< overlap.virtual_neighbour
-enum class Band { Buffer, Paper };                           ///< overlap.band
-enum class OverlapExchange { Flux, Cells };                  ///< overlap.exchange
-enum class VtkPrecision { Float32, Float64 };                ///< output.vtk_precision
+enum class Band { Buffer, Paper };                          ///< overlap.band
+enum class OverlapExchange { Flux, Cells };                 ///< overlap.exchange
+enum class VtkPrecision { Float32, Float64 };               ///< output.vtk_precision
 
 /// Bits of output.vtk_fields, the point arrays of a .vtu frame (bit i: the table's i-th word).
 enum VtkField : unsigned {
-  kVtkPressure = 1u << 0, kVtkVelocity = 1u << 1, kVtkType = 1u << 2, kVtkFreeSurface = 1u << 3,
-  kVtkNumberDensity = 1u << 4, kVtkLevel = 1u << 5, kVtkAllFields = (1u << 6) - 1
+  kVtkPressure = 1u << 0,
+  kVtkVelocity = 1u << 1,
+  kVtkType = 1u << 2,
+  kVtkFreeSurface = 1u << 3,
+  kVtkNumberDensity = 1u << 4,
+  kVtkLevel = 1u << 5,
+  kVtkAllFields = (1u << 6) - 1
 };
 /// Bit of a particle kind in output.vtk_types (bit i: Kind i).
 constexpr unsigned vtkTypeBit(Kind k) { return 1u << unsigned(k); }
@@ -46,11 +51,11 @@ struct Numerics {
   /// with the minimum gradient, 2.5 was the radius at which still water stayed quiet
   /// (README, "Still water"); 2.4 and 2.1 let the lattice collapse.
   double re_number_density = 2.5;
-  double re_laplacian = 2.5;       ///< kernel radius for the Laplacian (PPE and viscosity)
-  double gamma = 0.01;             ///< weight of the number-density term in the PPE (9)
-  double surface_threshold = 0.9;  ///< alpha / |F|0 in (11)
+  double re_laplacian = 2.5;           ///< kernel radius for the Laplacian (PPE and viscosity)
+  double gamma = 0.01;                 ///< weight of the number-density term in the PPE (9)
+  double surface_threshold = 0.9;      ///< alpha / |F|0 in (11)
   double surface_density_ratio = 0.8;  ///< also surface when n < ratio * n0 (isolated particles)
-  double ppe_tolerance = 1.0e-6;   ///< relative residual of the CG solve
+  double ppe_tolerance = 1.0e-6;       ///< relative residual of the CG solve
   int ppe_max_iterations = 2000;
   /// Edge of the cells that group the PPE unknowns into the aggregates of the two-level
   /// preconditioner, in spacings; 0: Jacobi alone (README, "Performance").
@@ -63,7 +68,7 @@ struct Numerics {
   double restitution = 0.2;          ///< coefficient of the collision model (Lee et al. 2011)
   int wall_layers = 3;               ///< one wall layer and wall_layers-1 dummy layers
   bool clamp_negative_pressure = true;
-  double max_speed = 20.0;   ///< m/s; a particle faster than this means the run diverged
+  double max_speed = 20.0;  ///< m/s; a particle faster than this means the run diverged
   /// Fluid particles through a wall (beyond its layers) are removed and counted; more than this
   /// fraction of the initial fluid particles gone so means the run diverged. A collapse loses
   /// hundreds within 0.1 s; the dam break at 0.04 m loses a few (README "Stability limits").
@@ -123,8 +128,8 @@ struct Numerics {
 struct Overlap {
   double spacing = 0;
   Box region;
-  int band_layers = 3;     ///< depth of the imaginary cells along the truncated faces, in cells
-  double chi0 = 0.5;       ///< a cell is covered by coarse fluid when chi = V_cover/V_cell > chi0
+  int band_layers = 3;  ///< depth of the imaginary cells along the truncated faces, in cells
+  double chi0 = 0.5;    ///< a cell is covered by coarse fluid when chi = V_cover/V_cell > chi0
   /// Gradient in imaginary cells: "difference", eq. (17), p_j - p_cell; or "conservative", the
   /// paper's (18), p_j + p_cell, whose p_cell term pushes band particles out of the region:
   /// in still water it drained the region by 31 % in 0.3 s, (17) kept it within 3.2 %.

@@ -9,14 +9,15 @@ class SceneError : public std::runtime_error {
  public:
   SceneError(std::string file, int line, std::string key, const std::string& message)
       : std::runtime_error(format(file, line, key, message)),
-        file_(std::move(file)), line_(line), key_(std::move(key)) {}
+        file_(std::move(file)),
+        line_(line),
+        key_(std::move(key)) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& key() const { return key_; }
 
  private:
-  static std::string format(const std::string& file, int line, const std::string& key,
-                            const std::string& message) {
+  static std::string format(const std::string& file, int line, const std::string& key, const std::string& message) {
     std::string s = file;
     // Appended piece by piece: g++ 12 warns (-Wrestrict, falsely) on ":" + std::to_string(line).
     if (line > 0) s.append(":").append(std::to_string(line));

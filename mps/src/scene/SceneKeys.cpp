@@ -21,16 +21,24 @@
 
 namespace overmps {
 
-#define SCENE_FIELD(member) +[](Scene& s) -> auto& { return s.member; }
-#define SCENE_CHOICE(member, ...)                                                              \
-  Choice {                                                                                     \
-    +[](const Scene& s) { return static_cast<int>(s.member); },                                \
-        +[](Scene& s, int v) { s.member = static_cast<std::remove_cvref_t<decltype(s.member)>>(v); }, \
-    { __VA_ARGS__ }                                                                            \
+#define SCENE_FIELD(member) \
+  +[](Scene & s) -> auto& { \
+    return s.member;        \
+  }
+#define SCENE_CHOICE(member, ...)                                                                       \
+  Choice {                                                                                              \
+    +[](const Scene& s) { return static_cast<int>(s.member); },                                         \
+        +[](Scene& s, int v) { s.member = static_cast<std::remove_cvref_t<decltype(s.member)>>(v); }, { \
+      __VA_ARGS__                                                                                       \
+    }                                                                                                   \
   }
 
-#define SCENE_FLAGS(member, ...) \
-  ChoiceSet { +[](Scene& s) -> unsigned& { return s.member; }, { __VA_ARGS__ } }
+#define SCENE_FLAGS(member, ...)                       \
+  ChoiceSet {                                          \
+    +[](Scene& s) -> unsigned& { return s.member; }, { \
+      __VA_ARGS__                                      \
+    }                                                  \
+  }
 
 namespace {
 
@@ -52,7 +60,8 @@ std::vector<SceneKey> makeTable() {
        "no roof: water over the rim is removed and counted (run.json lost.over_rim)"},
       {"geometry.obstacles", SCENE_FIELD(obstacles), any(), "m", "solid boxes in the tank (walls all round)"},
 
-      {"fluid", SCENE_FIELD(fluid), nonEmpty(), "m", "the water at rest at t = 0, as boxes filled on the lattice", true},
+      {"fluid", SCENE_FIELD(fluid), nonEmpty(), "m", "the water at rest at t = 0, as boxes filled on the lattice",
+       true},
 
       {"resolution", kAlways, any(), "", "the particles", true},
       {"resolution.spacing", SCENE_FIELD(spacing), positive(), "m", "particle spacing l0 (the coarse level's)", true},
@@ -72,8 +81,8 @@ std::vector<SceneKey> makeTable() {
       {"output.vtk_interval", SCENE_FIELD(vtk_interval), nonNegative(), "s",
        "simulated time between .vtu frames (the step lands on them); 0: none"},
       {"output.vtk_fields",
-       SCENE_FLAGS(vtk_fields, "pressure", "velocity", "type", "free_surface", "number_density", "level"), any(),
-       "", "point arrays of the .vtu frames (overmps-compare needs type, free_surface and level)"},
+       SCENE_FLAGS(vtk_fields, "pressure", "velocity", "type", "free_surface", "number_density", "level"), any(), "",
+       "point arrays of the .vtu frames (overmps-compare needs type, free_surface and level)"},
       {"output.vtk_types", SCENE_FLAGS(vtk_types, "fluid", "wall", "dummy"), nonEmpty(), "",
        "particle kinds in the .vtu frames"},
       {"output.vtk_precision", SCENE_CHOICE(vtk_precision, "float32", "float64"), any(), "",
@@ -126,8 +135,8 @@ std::vector<SceneKey> makeTable() {
        "pressure gradient: p_j - p_min (Koshizuka & Oka 1996); p_j + p_i, eq. (5); p_j - p_i, eq. (4)"},
       {"numerics.gradient_correction", SCENE_FIELD(numerics.gradient_correction), any(), "",
        "the gradient times the corrective matrix (Khayyer & Gotoh 2011): exact for linear fields"},
-      {"numerics.gradient_correction_threshold", SCENE_FIELD(numerics.gradient_correction_threshold),
-       open(0, 1), "", "the corrective matrix only where its smallest eigenvalue exceeds this times the lattice's"},
+      {"numerics.gradient_correction_threshold", SCENE_FIELD(numerics.gradient_correction_threshold), open(0, 1), "",
+       "the corrective matrix only where its smallest eigenvalue exceeds this times the lattice's"},
       {"numerics.source", SCENE_CHOICE(numerics.source, "mixed", "high_order", "high_order_ecs"), any(), "",
        "PPE source: eq. (9); Dn/Dt from the kernel (Khayyer & Gotoh 2009); with error compensation (2011)"},
       {"numerics.pressure_wave_speed", SCENE_FIELD(numerics.pressure_wave_speed), nonNegative(), "m/s",
@@ -215,14 +224,22 @@ std::string Range::violation(double v, const std::string& text) const {
 std::string Range::describe() const {
   using K = Kind;
   switch (kind) {
-    case K::Any: return "";
-    case K::NonEmpty: return "not empty";
-    case K::Positive: return "> 0";
-    case K::NonNegative: return ">= 0";
-    case K::Closed: return "[" + num(lo) + ", " + num(hi) + "]";
-    case K::Open: return "(" + num(lo) + ", " + num(hi) + ")";
-    case K::PositiveAtMost: return "(0, " + num(hi) + "]";
-    case K::ZeroOrAtLeast: return "0 or >= " + num(lo);
+    case K::Any:
+      return "";
+    case K::NonEmpty:
+      return "not empty";
+    case K::Positive:
+      return "> 0";
+    case K::NonNegative:
+      return ">= 0";
+    case K::Closed:
+      return "[" + num(lo) + ", " + num(hi) + "]";
+    case K::Open:
+      return "(" + num(lo) + ", " + num(hi) + ")";
+    case K::PositiveAtMost:
+      return "(0, " + num(hi) + "]";
+    case K::ZeroOrAtLeast:
+      return "0 or >= " + num(lo);
   }
   return "";
 }

@@ -57,18 +57,17 @@ struct ChoiceSet {
   std::vector<std::string> choices;
 };
 
-using KeyValue =
-    std::variant<Section, Field<double>, Field<int>, Field<bool>, Field<std::string>, Choice, ChoiceSet,
-                 Field<Vec3>, Field<Box>, Field<std::vector<Box>>, Field<std::vector<PressureProbe>>,
-                 Field<std::vector<HeightProbe>>>;
+using KeyValue = std::variant<Section, Field<double>, Field<int>, Field<bool>, Field<std::string>, Choice, ChoiceSet,
+                              Field<Vec3>, Field<Box>, Field<std::vector<Box>>, Field<std::vector<PressureProbe>>,
+                              Field<std::vector<HeightProbe>>>;
 
 /// One scene key: its dotted path, where its value lives, what it accepts, its units and meaning.
 struct SceneKey {
   std::string path;  ///< "numerics.gamma"; a section's children follow it in the table
   KeyValue value;
   Range range;
-  std::string units;    ///< SI, or "spacings" (of the level the key applies to); empty: none
-  std::string meaning;  ///< one line
+  std::string units;      ///< SI, or "spacings" (of the level the key applies to); empty: none
+  std::string meaning;    ///< one line
   bool required = false;  ///< when the section that holds it is given
 
   std::string name() const { return path.substr(path.rfind('.') + 1); }

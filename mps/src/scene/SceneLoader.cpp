@@ -20,8 +20,8 @@
 
 #include "core/MachineMemory.hpp"
 #include "scene/Footprint.hpp"
-#include "scene/SceneOverride.hpp"
 #include "scene/SceneKeys.hpp"
+#include "scene/SceneOverride.hpp"
 #include "scene/SceneReader.hpp"
 #include "scene/YamlQuotes.hpp"
 
@@ -126,7 +126,8 @@ class TableReader {
             const bool nonEmpty = k.range.kind == Range::Kind::NonEmpty;
             if (!n.IsSequence() || (nonEmpty && n.size() == 0))
               r_.fail(n, key, nonEmpty ? "expected a non-empty list of boxes" : "expected a list of boxes");
-            for (std::size_t i = 0; i < n.size(); ++i) v(s_).push_back(r_.box(n[i], key + "[" + std::to_string(i) + "]"));
+            for (std::size_t i = 0; i < n.size(); ++i)
+              v(s_).push_back(r_.box(n[i], key + "[" + std::to_string(i) + "]"));
           } else if constexpr (std::is_same_v<V, Field<std::vector<PressureProbe>>>) {
             if (!n.IsMap()) r_.fail(n, key, "expected a mapping of name: [x, y, z]");
             for (auto it = n.begin(); it != n.end(); ++it) {
@@ -163,10 +164,8 @@ class TableReader {
 };
 
 bool insideAnyObstacle(const Scene& s, const Vec3& p) {
-  return std::any_of(s.obstacles.begin(), s.obstacles.end(),
-                     [&](const Box& b) { return b.containsOpen(p); });
+  return std::any_of(s.obstacles.begin(), s.obstacles.end(), [&](const Box& b) { return b.containsOpen(p); });
 }
-
 
 /// Refuses a scene whose particles would not fit: the estimate (scene/Footprint.hpp) against
 /// the machine's memory, and the particle count against the 32-bit particle indices. Blames the
@@ -180,18 +179,18 @@ void checkFits(const SceneReader& r, const YAML::Node& root, const Scene& s) {
   const std::string key = fineWorst ? "overlap.spacing" : "resolution.spacing";
   const YAML::Node node = fineWorst ? root["overlap"]["spacing"] : root["resolution"]["spacing"];
   const std::string what = "the " + std::string(fineWorst ? "fine" : "coarse") + " level needs about " +
-                           fmt(worst.particles(), "%.3g") + " particles (" + fmt(worst.fluid, "%.3g") +
-                           " fluid, " + fmt(worst.wall + worst.dummy, "%.3g") + " wall and dummy)";
+                           fmt(worst.particles(), "%.3g") + " particles (" + fmt(worst.fluid, "%.3g") + " fluid, " +
+                           fmt(worst.wall + worst.dummy, "%.3g") + " wall and dummy)";
   const double bytes = coarse.bytes + fine.bytes, have = machineMemoryBytes();
   if (bytes > have)
     r.fail(node, key,
-           what + " at about " + fmt(worst.bytesPerParticle(), "%.0f") + " bytes each: " +
-               fmt(bytes / 1e9, "%.3g") + " GB in all, more than the " + fmt(have / 1e9, "%.3g") +
-               " GB of memory of this machine");
+           what + " at about " + fmt(worst.bytesPerParticle(), "%.0f") + " bytes each: " + fmt(bytes / 1e9, "%.3g") +
+               " GB in all, more than the " + fmt(have / 1e9, "%.3g") + " GB of memory of this machine");
   constexpr double kMaxIndex = std::numeric_limits<std::int32_t>::max();
   if (worst.particles() > kMaxIndex || worst.lattice_points > kMaxIndex)
-    r.fail(node, key, what + " on a lattice of " + fmt(worst.lattice_points, "%.3g") +
-                          " points, beyond the 2^31 - 1 that 32-bit particle indices address");
+    r.fail(node, key,
+           what + " on a lattice of " + fmt(worst.lattice_points, "%.3g") +
+               " points, beyond the 2^31 - 1 that 32-bit particle indices address");
 }
 
 /// Checks the relations between keys: blocks inside the tank, probes in the water's reach.
@@ -218,9 +217,9 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
       const auto& o = s.obstacles[j];
       bool overlaps = (f.min.array() < o.max.array()).all() && (f.max.array() > o.min.array()).all();
       if (overlaps)
-        r.fail(root["fluid"][i], key,
-               "fluid block overlaps obstacle " + std::to_string(j) + " (geometry.obstacles[" +
-                   std::to_string(j) + "])");
+        r.fail(
+            root["fluid"][i], key,
+            "fluid block overlaps obstacle " + std::to_string(j) + " (geometry.obstacles[" + std::to_string(j) + "])");
     }
     // A block thinner than one spacing holds no particle.
     if ((f.size().array() < s.spacing).any())
@@ -241,8 +240,7 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
   if (s.overlap) {
     const auto& o = *s.overlap;
     const auto& on = root["overlap"];
-    if (!(o.spacing < s.spacing))
-      r.fail(on["spacing"], "overlap.spacing", "must be finer than resolution.spacing");
+    if (!(o.spacing < s.spacing)) r.fail(on["spacing"], "overlap.spacing", "must be finer than resolution.spacing");
     if (!(t.contains(o.region.min) && t.contains(o.region.max)))
       r.fail(on["region"], "overlap.region", "region lies outside the tank");
     // Imaginary cells line the region band_layers deep from each truncated face: a narrower
@@ -256,8 +254,8 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
                "region is smaller than four coarse spacings across (" + fmt(w) + " m along " + axis + ")");
       if (w < fineCells * o.spacing)
         r.fail(on["region"], "overlap.region",
-               "region is smaller than 2 band_layers + 2 = " + std::to_string(fineCells) +
-                   " fine spacings across (" + fmt(w) + " m along " + axis + ")");
+               "region is smaller than 2 band_layers + 2 = " + std::to_string(fineCells) + " fine spacings across (" +
+                   fmt(w) + " m along " + axis + ")");
     }
   }
   checkFits(r, root, s);
@@ -278,8 +276,7 @@ Scene parse(YAML::Node root, const std::string& file, const std::vector<std::str
 
 }  // namespace
 
-Scene loadSceneFromString(const std::string& yaml, const std::string& file,
-                          const std::vector<std::string>& overrides) {
+Scene loadSceneFromString(const std::string& yaml, const std::string& file, const std::vector<std::string>& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml);

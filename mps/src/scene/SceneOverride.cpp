@@ -35,11 +35,14 @@ std::string applyOverride(YAML::Node root, const std::string& spec, const std::s
       const std::size_t idx = std::stoul(p);
       if (idx >= node.size()) throw SceneError(where, 0, path, "index " + p + " out of range");
       key += "[" + p + "]";
-      if (last) node[idx] = value;
-      else node.reset(node[idx]);
+      if (last)
+        node[idx] = value;
+      else
+        node.reset(node[idx]);
     } else if (node.IsMap() || node.IsNull()) {
       key += (key.empty() ? "" : ".") + p;
-      if (last) node[p] = value;
+      if (last)
+        node[p] = value;
       else {
         if (!node[p]) node[p] = YAML::Node(YAML::NodeType::Map);
         node.reset(node[p]);

@@ -46,9 +46,7 @@ bool validUtf8(const std::string& s) {
   return true;
 }
 
-int lineOf(const YAML::Node& node) {
-  return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-}
+int lineOf(const YAML::Node& node) { return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
 
 }  // namespace
 
@@ -164,8 +162,7 @@ std::string SceneReader::string(const YAML::Node& n, const std::string& key) con
 }
 
 std::vector<double> SceneReader::numbers(const YAML::Node& n, const std::string& key, std::size_t count) const {
-  if (!n.IsSequence() || n.size() != count)
-    fail(n, key, "expected a list of " + std::to_string(count) + " numbers");
+  if (!n.IsSequence() || n.size() != count) fail(n, key, "expected a list of " + std::to_string(count) + " numbers");
   std::vector<double> v;
   for (std::size_t i = 0; i < count; ++i) v.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
   return v;

@@ -12,10 +12,13 @@ namespace {
 bool closed(const std::string& text, std::size_t at) {
   const char q = text[at];
   for (std::size_t i = at + 1; i < text.size(); ++i) {
-    if (q == '"' && text[i] == '\\') ++i;
+    if (q == '"' && text[i] == '\\')
+      ++i;
     else if (text[i] == q) {
-      if (q == '\'' && i + 1 < text.size() && text[i + 1] == '\'') ++i;
-      else return true;
+      if (q == '\'' && i + 1 < text.size() && text[i + 1] == '\'')
+        ++i;
+      else
+        return true;
     }
   }
   return false;

@@ -16,8 +16,7 @@ Box levelBounds(const Scene& scene, double spacing) {
 }
 
 std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::optional<Box>& clip) {
-  GeometrySpec g{scene.tank, scene.open_top, scene.obstacles, scene.fluid, spacing,
-                 scene.numerics.wall_layers, clip};
+  GeometrySpec g{scene.tank, scene.open_top, scene.obstacles, scene.fluid, spacing, scene.numerics.wall_layers, clip};
   const auto& n = scene.numerics;
   Level::Methods m;
   m.pressure = std::make_unique<LaplacianPpe>(n.compressibility, n.ppe_tolerance, n.ppe_max_iterations,
@@ -25,8 +24,7 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
   m.surface = std::make_unique<AsymmetrySurfaceDetector>(n.surface_threshold, n.surface_density_ratio);
   m.source = makeSourceTerm(n.source, n.gamma);
   m.wall = makeWallPressure(n.wall_pressure);
-  m.gradient = std::make_unique<PressureGradient>(n.gradient, n.gradient_correction,
-                                                  n.gradient_correction_threshold,
+  m.gradient = std::make_unique<PressureGradient>(n.gradient, n.gradient_correction, n.gradient_correction_threshold,
                                                   m.wall->inGradient(), scene.density * scene.gravity,
                                                   n.free_surface == FreeSurface::SpacePotential);
   m.regularisers = makeRegularisers(scene);

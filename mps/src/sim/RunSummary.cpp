@@ -12,15 +12,19 @@ namespace {
 
 /// run.json "overlap" (coarseVolume: l_c^3); the fine level's phase times go into
 /// phase_times_s.fine.
-nlohmann::ordered_json overlapSummary(const OverlapStepper& o, double coarseVolume, nlohmann::ordered_json& phase_times) {
+nlohmann::ordered_json overlapSummary(const OverlapStepper& o, double coarseVolume,
+                                      nlohmann::ordered_json& phase_times) {
   const auto& st = o.stats();
   const auto& f = o.fine().particles();
   auto hist = nlohmann::ordered_json::array();
   for (const auto& h : st.history) hist.push_back({h[0], h[1], h[2], h[3], h[4]});
   const auto& ft = o.fine().times();
-  phase_times["fine"] = {{"explicit", ft.explicit_s},         {"neighbors", ft.neighbors_s},
-                         {"density_surface", ft.density_surface_s}, {"ppe_assembly", ft.ppe_assembly_s},
-                         {"ppe_solve", ft.ppe_solve_s},       {"correction", ft.correction_s},
+  phase_times["fine"] = {{"explicit", ft.explicit_s},
+                         {"neighbors", ft.neighbors_s},
+                         {"density_surface", ft.density_surface_s},
+                         {"ppe_assembly", ft.ppe_assembly_s},
+                         {"ppe_solve", ft.ppe_solve_s},
+                         {"correction", ft.correction_s},
                          {"regularisation", ft.regularisation_s}};
   // What crossed each side of the region, in all and per history row (m3).
   const auto& faces = o.cells().faces();
@@ -31,7 +35,8 @@ nlohmann::ordered_json overlapSummary(const OverlapStepper& o, double coarseVolu
     nlohmann::ordered_json side;
     if (k < faces.size()) {
       const char axis = "xyz"[faces[k].axis];
-      side["name"] = std::string(1, axis) + " = " + nlohmann::json(faces[k].at).dump() + (faces[k].side > 0 ? " (max)" : " (min)");
+      side["name"] =
+          std::string(1, axis) + " = " + nlohmann::json(faces[k].at).dump() + (faces[k].side > 0 ? " (max)" : " (min)");
       Vec3 n = Vec3::Zero();
       n[faces[k].axis] = faces[k].side;
       side["normal"] = {n.x(), n.y(), n.z()};
@@ -53,11 +58,12 @@ nlohmann::ordered_json overlapSummary(const OverlapStepper& o, double coarseVolu
   return {{"spacing", o.cells().spacing()},
           {"imaginary_cells", o.cells().size()},
           {"inflow_cells", o.cells().inflowCells()},
-          {"fine_particles", {{"fluid_initial", st.fluid_initial},
-                              {"fluid_max", st.fluid_max},
-                              {"fluid_final", f.count(Kind::Fluid)},
-                              {"wall", f.count(Kind::Wall)},
-                              {"dummy", f.count(Kind::Dummy)}}},
+          {"fine_particles",
+           {{"fluid_initial", st.fluid_initial},
+            {"fluid_max", st.fluid_max},
+            {"fluid_final", f.count(Kind::Fluid)},
+            {"wall", f.count(Kind::Wall)},
+            {"dummy", f.count(Kind::Dummy)}}},
           {"births", st.births},
           {"removals", st.removals},
           {"fine_substeps", st.substeps},
@@ -88,10 +94,8 @@ nlohmann::ordered_json runSummary(const Simulation& sim, const std::string& stat
   j["wall_time_s"] = wall_s;
   j["cpu_time_s"] = cpu_s;
   j["threads"] = omp_get_max_threads();
-  j["particles"] = {{"fluid", fluid},
-                    {"wall", p.count(Kind::Wall)},
-                    {"dummy", p.count(Kind::Dummy)},
-                    {"total", p.size()}};
+  j["particles"] = {
+      {"fluid", fluid}, {"wall", p.count(Kind::Wall)}, {"dummy", p.count(Kind::Dummy)}, {"total", p.size()}};
   j["particle_steps_per_s"] = wall_s > 0 ? stats.particle_steps / wall_s : 0.0;
   j["ppe_iterations"] = {{"mean", stats.steps ? double(stats.ppe_iterations_sum) / stats.steps : 0.0},
                          {"max", stats.ppe_iterations_max},
@@ -106,9 +110,8 @@ nlohmann::ordered_json runSummary(const Simulation& sim, const std::string& stat
   std::size_t inside = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.kind[i] == Kind::Fluid && scene.tank.contains(p.pos[i])) ++inside;
-  j["fluid_volume"] = {{"initial", sim.initialVolume()},
-                       {"final", double(inside) * l3},
-                       {"final_all", double(fluid) * l3}};
+  j["fluid_volume"] = {
+      {"initial", sim.initialVolume()}, {"final", double(inside) * l3}, {"final_all", double(fluid) * l3}};
   if (!failure.reason.empty()) j["diverged"] = {{"reason", failure.reason}, {"time", sim.time()}};
   const Strays s = sim.strays();
   j["penetrations"] = {{"final", s.in_walls + s.through_walls},

@@ -121,8 +121,7 @@ bool Simulation::step(double dt) {
   if (strays_now.through_walls + strays_now.over_rim > 0) removeLeavers();
   stats_.collisions += st.collisions;
   stats_.energy += st.energy;
-  if (scene_.diagnostics_interval > 0 && time_ >= stats_.next_diagnostics - 1e-9 * scene_.max_dt)
-    recordDiagnostics();
+  if (scene_.diagnostics_interval > 0 && time_ >= stats_.next_diagnostics - 1e-9 * scene_.max_dt) recordDiagnostics();
   stats_.particle_steps += fineSteps;
   stats_.particle_steps += double(coarse_->particles().size());
   if (overlap_) overlap_->record(time_, initial_volume_);

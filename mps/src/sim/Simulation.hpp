@@ -29,11 +29,11 @@ struct Progress {
 /// beyond the walls are removed after the step and counted, so these counts and the number of
 /// fluid particles account for all the water.
 struct Strays {
-  std::size_t in_walls = 0;       ///< outside the fluid domain, within a wall's layers or an obstacle
-  std::size_t through_walls = 0;  ///< below the rim and beyond the wall layers
-  std::size_t above_roof = 0;     ///< above an open top, over the tank or its walls
-  std::size_t over_rim = 0;       ///< above an open top, beyond the walls: left the tank
-  double depth = 0;  ///< m, the deepest of them past the fluid domain's face (tank or obstacle)
+  std::size_t in_walls = 0;        ///< outside the fluid domain, within a wall's layers or an obstacle
+  std::size_t through_walls = 0;   ///< below the rim and beyond the wall layers
+  std::size_t above_roof = 0;      ///< above an open top, over the tank or its walls
+  std::size_t over_rim = 0;        ///< above an open top, beyond the walls: left the tank
+  double depth = 0;                ///< m, the deepest of them past the fluid domain's face (tank or obstacle)
   Vec3 through_at = Vec3::Zero();  ///< where the first particle through a wall is
 };
 
@@ -44,8 +44,8 @@ struct Strays {
 /// not count: the leading edges of a dam break); the largest fluid speed (m/s).
 inline constexpr std::size_t kDiagnosticsColumns = 10;
 inline const char* const kDiagnosticsNames[kDiagnosticsColumns] = {
-    "time", "kinetic", "potential", "viscous", "collisions", "pressure", "regularisation", "x_min", "x_max",
-    "max_speed"};
+    "time",     "kinetic",        "potential", "viscous", "collisions",
+    "pressure", "regularisation", "x_min",     "x_max",   "max_speed"};
 
 /// Figures of a run, summed over its steps; written into run.json (the fine level's are the
 /// OverlapStepper's).
@@ -61,13 +61,13 @@ struct RunStats {
   std::size_t max_penetrations = 0;
   double max_penetration_depth = 0;
   std::size_t max_above_roof = 0;
-  std::size_t over_rim = 0;       // fluid particles removed: they left over the rim of an open tank
-  std::size_t through_walls = 0;  // fluid particles removed: they went through a wall
+  std::size_t over_rim = 0;        // fluid particles removed: they left over the rim of an open tank
+  std::size_t through_walls = 0;   // fluid particles removed: they went through a wall
   double first_through_time = -1;  // when and where the first went through (-1: none)
   Vec3 first_through_at = Vec3::Zero();
   double max_speed_time = 0;
   double max_pressure = 0, max_pressure_time = 0;  // over fluid particles of every level
-  double particle_steps = 0;  // sum over steps of all particles of the levels
+  double particle_steps = 0;                       // sum over steps of all particles of the levels
   // Coarse level: what each phase did to the fluid's energy, summed (J); the diagnostics rows.
   StepEnergy energy;
   double next_diagnostics = 0;
@@ -78,11 +78,11 @@ struct RunStats {
 
 /// What a run's outputs need to continue after a checkpoint.
 struct OutputState {
-  std::uint64_t csv_bytes = 0;  ///< length of probes.csv when the checkpoint was written
+  std::uint64_t csv_bytes = 0;                         ///< length of probes.csv when the checkpoint was written
   std::vector<std::pair<double, std::string>> frames;  ///< the VTK series so far
-  double end_time = 0;          ///< the end time that run was asked for
-  int threads = 0;              ///< its OpenMP threads (bitwise repeatable only with as many)
-  double wall_s = 0, cpu_s = 0; ///< time the run had taken up to the checkpoint
+  double end_time = 0;                                 ///< the end time that run was asked for
+  int threads = 0;                                     ///< its OpenMP threads (bitwise repeatable only with as many)
+  double wall_s = 0, cpu_s = 0;                        ///< time the run had taken up to the checkpoint
 };
 
 /// A scene's time loop: the levels, the time step rule, probes and output, divergence checks.
@@ -103,9 +103,9 @@ class Simulation {
   bool step(double dt);
   /// What the last failed step saw before it was undone (reason empty: it did not fail).
   struct Failure {
-    std::string reason;  ///< "nan" (a NaN or infinite speed), "speed" or "through_walls"
-    double max_speed = 0;          ///< the largest fluid speed it reached (1e300: not finite)
-    double through_time = -1;      ///< when it took the first fluid particle through a wall
+    std::string reason;              ///< "nan" (a NaN or infinite speed), "speed" or "through_walls"
+    double max_speed = 0;            ///< the largest fluid speed it reached (1e300: not finite)
+    double through_time = -1;        ///< when it took the first fluid particle through a wall
     Vec3 through_at = Vec3::Zero();  ///< and where (when the run had none through before)
   };
   const Failure& failure() const { return failure_; }
@@ -115,8 +115,7 @@ class Simulation {
   enum class Outcome { Done, Diverged, Interrupted };
   /// Runs to end_time writing probes.csv, particles.pvd + vtk/, run.json and checkpoint.bin
   /// into out. Interrupted: the stop request came (checkpoint and run.json written first).
-  Outcome run(const std::filesystem::path& out, double end_time,
-              const std::function<void(const Progress&)>& progress);
+  Outcome run(const std::filesystem::path& out, double end_time, const std::function<void(const Progress&)>& progress);
   /// Written into run.json as `provenance` (what built the program, host, date, command line).
   void setProvenance(nlohmann::ordered_json p) { provenance_ = std::move(p); }
   const nlohmann::ordered_json& provenance() const { return provenance_; }

@@ -150,7 +150,8 @@ const OutputState& Simulation::restore(const std::filesystem::path& dir) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(csv, ec);
   if (ec || size < out.csv_bytes)
-    throw CheckpointError(file, csv.string() + " holds " + (ec ? std::string("nothing") : std::to_string(size) + " bytes") +
+    throw CheckpointError(file, csv.string() + " holds " +
+                                    (ec ? std::string("nothing") : std::to_string(size) + " bytes") +
                                     ", the checkpoint was written after " + std::to_string(out.csv_bytes));
   std::ifstream in(csv, std::ios::binary);
   char last = 0;

@@ -4,8 +4,7 @@
 
 namespace overmps {
 
-void AsymmetrySurfaceDetector::detect(Particles& parts, const NeighborList& nl,
-                                      const LevelConstants& c,
+void AsymmetrySurfaceDetector::detect(Particles& parts, const NeighborList& nl, const LevelConstants& c,
                                       const std::vector<std::uint8_t>& rows) const {
   const double alpha = threshold_ * c.f0;
   const double nmin = density_ratio_ * c.n0;

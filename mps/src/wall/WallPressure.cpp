@@ -54,16 +54,18 @@ void NeumannWall::assign(Particles& parts, const NeighborList& nl, const LevelCo
 
 void PushingWall::assign(Particles& parts, const NeighborList&, const LevelConstants&,
                          const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const {
-  dummiesFromWalls(parts, density, gravity, [&](std::size_t w, double hydrostatic) {
-    return w < wet.size() && wet[w] ? hydrostatic : 0.0;
-  });
+  dummiesFromWalls(parts, density, gravity,
+                   [&](std::size_t w, double hydrostatic) { return w < wet.size() && wet[w] ? hydrostatic : 0.0; });
 }
 
 std::unique_ptr<WallPressure> makeWallPressure(WallModel model) {
   switch (model) {
-    case WallModel::Pushing: return std::make_unique<PushingWall>();
-    case WallModel::Neumann: return std::make_unique<NeumannWall>();
-    case WallModel::Ppe: break;
+    case WallModel::Pushing:
+      return std::make_unique<PushingWall>();
+    case WallModel::Neumann:
+      return std::make_unique<NeumannWall>();
+    case WallModel::Ppe:
+      break;
   }
   return std::make_unique<DummyLayerWall>();
 }

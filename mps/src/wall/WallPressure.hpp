@@ -35,8 +35,8 @@ class DummyLayerWall : public WallPressure {
   bool wallsAreUnknowns() const override { return true; }
   bool mirrorsSolids() const override { return false; }
   SolidNeighbours inGradient() const override { return SolidNeighbours::Value; }
-  void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c,
-              const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
+  void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c, const std::vector<std::uint8_t>& wet,
+              double density, const Vec3& gravity) const override;
 };
 
 /// "neumann": the wall satisfies dp/dn = rho g.n. A fluid particle's PPE row and pressure
@@ -51,8 +51,8 @@ class NeumannWall : public WallPressure {
   bool wallsAreUnknowns() const override { return false; }
   bool mirrorsSolids() const override { return true; }
   SolidNeighbours inGradient() const override { return SolidNeighbours::Mirror; }
-  void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c,
-              const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
+  void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c, const std::vector<std::uint8_t>& wet,
+              double density, const Vec3& gravity) const override;
 };
 
 /// "pushing": wall particles solve the PPE as in "ppe" (their pressure may be negative, a
@@ -64,8 +64,8 @@ class PushingWall : public WallPressure {
   bool wallsAreUnknowns() const override { return true; }
   bool mirrorsSolids() const override { return false; }
   SolidNeighbours inGradient() const override { return SolidNeighbours::AtLeastMirror; }
-  void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c,
-              const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
+  void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c, const std::vector<std::uint8_t>& wet,
+              double density, const Vec3& gravity) const override;
 };
 
 /// numerics.wall_pressure.

@@ -5,8 +5,8 @@
 // (sceneToJson), its lattice constants computed and, when small, its particles generated, as a
 // run would first do.
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
