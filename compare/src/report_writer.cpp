@@ -60,9 +60,8 @@ std::set<std::string> probeNames(const json& m, char c) {
 void pressureTable(std::ostream& o, const json& m, const std::string& p) {
   o << "\n### " << p
     << "\n\n| source | peak [Pa] | 1 ms peak [Pa] | raw / 1 ms | peak time [s] | onset (1 kPa) [s] | "
-       "1 ms peak err vs exp | peak-time err vs exp [s] | window RMS vs exp | peak err vs VOF | peak-time err vs VOF "
-       "[s] | "
-       "window RMS vs VOF |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "1 ms peak err vs exp | peak-time err vs exp [s] | window RMS vs exp | peak err vs VOF | "
+       "peak-time err vs VOF [s] | window RMS vs VOF |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : sources(m, true)) {
     const json& x = get(*s.j, {p.c_str()});
     if (x.is_null()) continue;
@@ -207,10 +206,10 @@ void writeReport(const std::filesystem::path& file, const json& m, const std::ve
   section("Pressure", 'P', "P1", "pressure", pressureTable);
   section("Water height", 'H', "H2", "height", heightTable);
 
-  o << "\n## Free surface\n\nDistance from the MPS free-surface particles (fluid, `free_surface == 1`; fine level "
-       "inside "
-       "the overlap region) of the frame nearest each time to the VOF alpha = 0.5 isosurface; depth maps h(x, y) "
-       "(MPS: particle volume per column / cell area; VOF: wet length of vertical lines through the isosurface).\n\n"
+  o << "\n## Free surface\n\nDistance from the MPS free-surface particles (fluid, `free_surface == 1`; "
+       "fine level inside the overlap region) of the frame nearest each time to the VOF alpha = 0.5 isosurface; "
+       "depth maps h(x, y) (MPS: particle volume per column / cell area; VOF: wet length of vertical lines "
+       "through the isosurface).\n\n"
        "| run | time [s] | MPS frame [s] | VOF surface [s] | points | mean [m] | p95 [m] | max [m] | overlap points | "
        "overlap mean [m] | overlap p95 [m] | overlap max [m] | depth mean abs diff [m] |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

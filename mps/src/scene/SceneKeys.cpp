@@ -21,24 +21,19 @@
 
 namespace overmps {
 
-#define SCENE_FIELD(member) \
-  +[](Scene & s) -> auto& { \
-    return s.member;        \
-  }
-#define SCENE_CHOICE(member, ...)                                                                       \
-  Choice {                                                                                              \
-    +[](const Scene& s) { return static_cast<int>(s.member); },                                         \
-        +[](Scene& s, int v) { s.member = static_cast<std::remove_cvref_t<decltype(s.member)>>(v); }, { \
-      __VA_ARGS__                                                                                       \
-    }                                                                                                   \
+// clang-format reads the lambdas in these macros as expressions and scatters them.
+// clang-format off
+#define SCENE_FIELD(member) +[](Scene& s) -> auto& { return s.member; }
+#define SCENE_CHOICE(member, ...)                                                              \
+  Choice {                                                                                     \
+    +[](const Scene& s) { return static_cast<int>(s.member); },                                \
+        +[](Scene& s, int v) { s.member = static_cast<std::remove_cvref_t<decltype(s.member)>>(v); }, \
+    { __VA_ARGS__ }                                                                            \
   }
 
-#define SCENE_FLAGS(member, ...)                       \
-  ChoiceSet {                                          \
-    +[](Scene& s) -> unsigned& { return s.member; }, { \
-      __VA_ARGS__                                      \
-    }                                                  \
-  }
+#define SCENE_FLAGS(member, ...) \
+  ChoiceSet { +[](Scene& s) -> unsigned& { return s.member; }, { __VA_ARGS__ } }
+// clang-format on
 
 namespace {
 
