@@ -61,12 +61,7 @@ TEST(SurfaceDistance, PercentileInterpolates) {
 }
 
 TEST(DepthMap, ParticlesGiveVolumePerArea) {
-  DepthGrid g;
-  g.x0 = 0;
-  g.x1 = 1;
-  g.y0 = 0;
-  g.y1 = 1;
-  g.cell = 0.5;
+  DepthGrid g{.x0 = 0, .y0 = 0, .x1 = 1, .y1 = 1, .cell = 0.5};
   // a block of particles at spacing 0.05 filling x,y in [0,0.5], z in [0,0.2]: h = 0.2
   std::vector<Vec3> pos;
   std::vector<double> spc;
@@ -85,12 +80,7 @@ TEST(DepthMap, ParticlesGiveVolumePerArea) {
 
 TEST(DepthMap, ParticleFootprintIsSharedByArea) {
   // one particle of spacing 0.1 centred on the corner of four 0.1 cells: a quarter each
-  DepthGrid g;
-  g.x0 = 0;
-  g.x1 = 0.4;
-  g.y0 = 0;
-  g.y1 = 0.4;
-  g.cell = 0.1;
+  DepthGrid g{.x0 = 0, .y0 = 0, .x1 = 0.4, .y1 = 0.4, .cell = 0.1};
   auto m = depthFromParticles(g, {{0.2, 0.2, 0.05}}, {0.1});
   const double q = 0.1 * 0.1 * 0.1 / 4 / (0.1 * 0.1);
   EXPECT_NEAR(m.at(1, 1), q, 1e-12);
@@ -162,10 +152,7 @@ TEST(DepthMap, TwoLayersAreOneWetLayer) {
   }
   both->SetPoints(pts);
   both->SetPolys(cells);
-  DepthGrid g;
-  g.x1 = 1;
-  g.y1 = 1;
-  g.cell = 0.25;
+  DepthGrid g{.x0 = 0, .y0 = 0, .x1 = 1, .y1 = 1, .cell = 0.25};
   auto m = depthFromSurface(g, both, {});
   EXPECT_NEAR(m.at(1, 2), 0.2, 1e-6);
 }

@@ -10,6 +10,17 @@
 namespace overmps {
 namespace {
 
+/// run.json phase_times_s of one level (seconds per phase of the step, summed over the run).
+nlohmann::ordered_json phaseTimes(const PhaseTimes& t) {
+  return {{"explicit", t.explicit_s},
+          {"neighbors", t.neighbors_s},
+          {"density_surface", t.density_surface_s},
+          {"ppe_assembly", t.ppe_assembly_s},
+          {"ppe_solve", t.ppe_solve_s},
+          {"correction", t.correction_s},
+          {"regularisation", t.regularisation_s}};
+}
+
 /// run.json "overlap" (coarseVolume: l_c^3); the fine level's phase times go into
 /// phase_times_s.fine.
 nlohmann::ordered_json overlapSummary(const OverlapStepper& o, double coarseVolume,
@@ -19,13 +30,7 @@ nlohmann::ordered_json overlapSummary(const OverlapStepper& o, double coarseVolu
   auto hist = nlohmann::ordered_json::array();
   for (const auto& h : st.history) hist.push_back({h[0], h[1], h[2], h[3], h[4]});
   const auto& ft = o.fine().times();
-  phase_times["fine"] = {{"explicit", ft.explicit_s},
-                         {"neighbors", ft.neighbors_s},
-                         {"density_surface", ft.density_surface_s},
-                         {"ppe_assembly", ft.ppe_assembly_s},
-                         {"ppe_solve", ft.ppe_solve_s},
-                         {"correction", ft.correction_s},
-                         {"regularisation", ft.regularisation_s}};
+  phase_times["fine"] = phaseTimes(ft);
   // What crossed each side of the region, in all and per history row (m3).
   const auto& faces = o.cells().faces();
   const auto& ex = o.exchange();
@@ -135,13 +140,7 @@ nlohmann::ordered_json runSummary(const Simulation& sim, const std::string& stat
                                        {"where", {x.x(), x.y(), x.z()}}};
   }
   const auto& t = sim.coarse().times();
-  j["phase_times_s"] = {{"explicit", t.explicit_s},
-                        {"neighbors", t.neighbors_s},
-                        {"density_surface", t.density_surface_s},
-                        {"ppe_assembly", t.ppe_assembly_s},
-                        {"ppe_solve", t.ppe_solve_s},
-                        {"correction", t.correction_s},
-                        {"regularisation", t.regularisation_s}};
+  j["phase_times_s"] = phaseTimes(t);
   {
     const auto& e = stats.energy;
     j["energy"] = {{"viscous", e.viscous},
