@@ -8,14 +8,14 @@
 #include <iostream>
 #include <sstream>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "BuildInfo.hpp"
 #include "comparison.hpp"
+#include "criteria.hpp"
 #include "experiment_reader.hpp"
 #include "html_report.hpp"
-#include "criteria.hpp"
 #include "input_error.hpp"
 #include "report_writer.hpp"
 #include "text_table.hpp"
@@ -54,9 +54,9 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
-    for (const auto& m : mps) opt.mps.push_back(parse_mps_spec(m));
+    for (const auto& m : mps) opt.mps.push_back(parseMpsSpec(m));
     for (std::size_t k = 0; k < vof.size(); ++k) {
-      const MpsRunSpec spec = parse_mps_spec(vof[k]);
+      const MpsRunSpec spec = parseMpsSpec(vof[k]);
       if (k == 0)
         opt.vof = spec.dir;
       else
@@ -71,14 +71,14 @@ int main(int argc, char** argv) {
     if (!surface_times.empty()) {
       opt.surface_times.clear();
       for (const auto& s : split(surface_times, ','))
-        if (!s.empty()) opt.surface_times.push_back(parse_number(s, "--surface-times", 0));
+        if (!s.empty()) opt.surface_times.push_back(parseNumber(s, "--surface-times", 0));
     }
     if (opt.mps.empty() && !opt.vof) {
       std::cerr << "overmps-compare: give at least one --mps run or a --vof case\n";
       return 2;
     }
     std::vector<Criterion> criteria;
-    if (!criteria_file.empty()) criteria = read_criteria(criteria_file);  // fail early
+    if (!criteria_file.empty()) criteria = readCriteria(criteria_file);  // fail early
 
     Comparison cmp(opt);
     cmp.load();
@@ -86,28 +86,32 @@ int main(int argc, char** argv) {
     fs::create_directories(opt.out);
     if (opt.plots) cmp.plot();
     std::vector<CriterionResult> results;
-    if (!criteria_file.empty()) results = evaluate_criteria(criteria, cmp.metrics());
+    if (!criteria_file.empty()) results = evaluateCriteria(criteria, cmp.metrics());
     nlohmann::json metrics = cmp.metrics();
     // The ParaView pictures, when they were drawn (tools/paraview-views).
     const fs::path vdir = views.empty() ? opt.out / "views" : fs::path(views);
     if (fs::is_regular_file(vdir / "views.json")) {
       std::ifstream vin(vdir / "views.json");
       nlohmann::json v = nlohmann::json::parse(vin, nullptr, false);
-      if (v.is_discarded() || !v.contains("views")) throw InputError(vdir / "views.json", "not a views.json of tools/paraview-views");
-      metrics["views"] = {{"dir", fs::relative(fs::absolute(vdir), fs::absolute(opt.out)).string()}, {"views", v["views"]}};
+      if (v.is_discarded() || !v.contains("views"))
+        throw InputError(vdir / "views.json", "not a views.json of tools/paraview-views");
+      metrics["views"] = {{"dir", fs::relative(fs::absolute(vdir), fs::absolute(opt.out)).string()},
+                          {"views", v["views"]}};
     } else if (!views.empty()) {
       throw InputError(vdir / "views.json", "not found (--views)");
     }
     if (!criteria_file.empty()) {
       nlohmann::json cj = nlohmann::json::array();
       for (const auto& r : results)
-        cj.push_back({{"name", r.name}, {"pass", r.pass}, {"value", r.value ? nlohmann::json(*r.value) : nullptr},
+        cj.push_back({{"name", r.name},
+                      {"pass", r.pass},
+                      {"value", r.value ? nlohmann::json(*r.value) : nullptr},
                       {"message", r.message}});
       metrics["criteria"] = {{"file", criteria_file}, {"results", cj}};
     }
     std::ofstream(opt.out / "metrics.json") << metrics.dump(2) << "\n";
-    write_report(opt.out / "report.md", metrics, cmp.plots(), results, !criteria_file.empty());
-    write_html_report(opt.out / "report.md", opt.out / "report.html");
+    writeReport(opt.out / "report.md", metrics, cmp.plots(), results, !criteria_file.empty());
+    writeHtmlReport(opt.out / "report.md", opt.out / "report.html");
     std::cout << "overmps-compare: wrote " << (opt.out / "metrics.json").string() << ", "
               << (opt.out / "report.md").string() << " and report.html (self-contained)\n";
     int failed = 0;
@@ -116,8 +120,7 @@ int main(int argc, char** argv) {
       ++failed;
       std::cout << "FAIL " << r.name << ": " << r.message << "\n";
     }
-    if (!results.empty())
-      std::cout << "criteria: " << results.size() - failed << " passed, " << failed << " failed\n";
+    if (!results.empty()) std::cout << "criteria: " << results.size() - failed << " passed, " << failed << " failed\n";
     return failed ? 1 : 0;
   } catch (const InputError& e) {
     std::cerr << "overmps-compare: " << e.what() << "\n";

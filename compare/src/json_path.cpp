@@ -3,8 +3,7 @@
 namespace overmps::compare {
 
 namespace {
-void walk(const nlohmann::json& node, const std::string& rest, const std::string& done,
-          std::vector<PathMatch>& out) {
+void walk(const nlohmann::json& node, const std::string& rest, const std::string& done, std::vector<PathMatch>& out) {
   if (rest.empty()) {
     out.push_back({done, &node});
     return;
@@ -30,7 +29,7 @@ void walk(const nlohmann::json& node, const std::string& rest, const std::string
 }
 }  // namespace
 
-std::vector<PathMatch> resolve_path(const nlohmann::json& root, const std::string& path) {
+std::vector<PathMatch> resolvePath(const nlohmann::json& root, const std::string& path) {
   std::vector<PathMatch> out;
   if (path.empty()) return out;
   walk(root, path, "", out);

@@ -12,11 +12,11 @@
 namespace overmps::compare {
 
 struct PathMatch {
-  std::string path;                  ///< concrete path (with `*` replaced by the key)
+  std::string path;  ///< concrete path (with `*` replaced by the key)
   const nlohmann::json* value = nullptr;
 };
 
 /// All values the path names (empty if none exists).
-std::vector<PathMatch> resolve_path(const nlohmann::json& root, const std::string& path);
+std::vector<PathMatch> resolvePath(const nlohmann::json& root, const std::string& path);
 
 }  // namespace overmps::compare

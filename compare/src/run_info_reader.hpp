@@ -13,9 +13,9 @@
 namespace overmps::compare {
 
 struct RunInfo {
-  nlohmann::json raw;                 ///< the whole file
-  std::string status;                 ///< "" when absent
-  std::string scene_name;             ///< scene.name, "" when absent
+  nlohmann::json raw;      ///< the whole file
+  std::string status;      ///< "" when absent
+  std::string scene_name;  ///< scene.name, "" when absent
   std::optional<double> end_time;
   std::optional<double> wall_time_s;
   std::optional<long> steps;
@@ -27,9 +27,9 @@ struct RunInfo {
 
 /// Throws InputError on a missing file, malformed JSON (with the line of the error) or a
 /// top level that is not an object. Absent fields stay empty; they are not errors.
-RunInfo read_run_info(const std::filesystem::path& file);
+RunInfo readRunInfo(const std::filesystem::path& file);
 
 /// Reads {min: [x,y,z], max: [x,y,z]}; empty when the shape does not fit.
-std::optional<Box> box_from_json(const nlohmann::json& j);
+std::optional<Box> boxFromJson(const nlohmann::json& j);
 
 }  // namespace overmps::compare
