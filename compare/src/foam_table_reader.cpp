@@ -10,8 +10,8 @@
 
 namespace overmps::compare {
 
-FoamTable read_foam_table(const std::filesystem::path& file) {
-  auto lines = read_lines(file);
+FoamTable readFoamTable(const std::filesystem::path& file) {
+  auto lines = readLines(file);
   FoamTable t;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::string l = trim(lines[i]);
@@ -24,17 +24,17 @@ FoamTable read_foam_table(const std::filesystem::path& file) {
       if (c == '(' || c == ')') c = ' ';
     long ln = static_cast<long>(i + 1);
     std::vector<double> row;
-    for (const auto& f : split_ws(l)) row.push_back(parse_number(f, file, ln));
+    for (const auto& f : splitWs(l)) row.push_back(parseNumber(f, file, ln));
     if (!t.rows.empty() && row.size() != t.rows.front().size())
-      throw InputError(file, "expected " + std::to_string(t.rows.front().size()) +
-                                 " columns, found " + std::to_string(row.size()), ln);
+      throw InputError(
+          file, "expected " + std::to_string(t.rows.front().size()) + " columns, found " + std::to_string(row.size()),
+          ln);
     t.rows.push_back(std::move(row));
   }
   return t;
 }
 
-std::vector<std::pair<double, std::filesystem::path>> time_directories(
-    const std::filesystem::path& dir) {
+std::vector<std::pair<double, std::filesystem::path>> timeDirectories(const std::filesystem::path& dir) {
   std::vector<std::pair<double, std::filesystem::path>> out;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) return out;
@@ -50,13 +50,13 @@ std::vector<std::pair<double, std::filesystem::path>> time_directories(
   return out;
 }
 
-FoamTable read_merged_foam_table(const std::filesystem::path& dir, const std::string& file_name,
-                                 std::vector<std::filesystem::path>* used) {
+FoamTable readMergedFoamTable(const std::filesystem::path& dir, const std::string& file_name,
+                              std::vector<std::filesystem::path>* used) {
   std::vector<FoamTable> parts;
-  for (const auto& [t0, d] : time_directories(dir)) {
+  for (const auto& [t0, d] : timeDirectories(dir)) {
     auto f = d / file_name;
     if (!std::filesystem::is_regular_file(f)) continue;
-    parts.push_back(read_foam_table(f));
+    parts.push_back(readFoamTable(f));
     if (used) used->push_back(f);
   }
   FoamTable out;
@@ -65,7 +65,10 @@ FoamTable read_merged_foam_table(const std::filesystem::path& dir, const std::st
     // first time of the next non-empty directory: the limit of this one
     double limit = 1e300;
     for (std::size_t m = k + 1; m < parts.size(); ++m)
-      if (!parts[m].rows.empty()) { limit = parts[m].rows.front().front(); break; }
+      if (!parts[m].rows.empty()) {
+        limit = parts[m].rows.front().front();
+        break;
+      }
     for (auto& r : parts[k].rows) {
       if (r.front() >= limit) break;
       if (!out.rows.empty() && r.size() != out.rows.front().size()) continue;
@@ -75,7 +78,7 @@ FoamTable read_merged_foam_table(const std::filesystem::path& dir, const std::st
   return out;
 }
 
-std::vector<Vec3> probe_locations(const FoamTable& t) {
+std::vector<Vec3> probeLocations(const FoamTable& t) {
   std::regex re(R"(^#\s*Probe\s+(\d+)\s*\(\s*(\S+)\s+(\S+)\s+(\S+)\s*\))");
   std::map<int, Vec3> m;
   for (const auto& c : t.comments) {

@@ -9,12 +9,12 @@
 namespace overmps::compare {
 
 struct MetricParams {
-  double clock_dt = 1e-3;        ///< common clock period [s]
-  double onset_level = 1000.0;   ///< pressure onset threshold [Pa]
-  double window_before = 0.02;   ///< impact window starts this long before the reference onset
-  double window_after = 0.10;    ///< ... and ends this long after it [s]
-  double arrival_rise = 0.01;    ///< height arrival: first rise above initial + this [m]
-  double box_width = 1e-3;       ///< pressure box mean: the sensor's sampling interval [s]
+  double clock_dt = 1e-3;       ///< common clock period [s]
+  double onset_level = 1000.0;  ///< pressure onset threshold [Pa]
+  double window_before = 0.02;  ///< impact window starts this long before the reference onset
+  double window_after = 0.10;   ///< ... and ends this long after it [s]
+  double arrival_rise = 0.01;   ///< height arrival: first rise above initial + this [m]
+  double box_width = 1e-3;      ///< pressure box mean: the sensor's sampling interval [s]
 };
 
 /// Pressure signal on its own.
@@ -35,8 +35,8 @@ struct PressureStats {
 
 /// The box mean of s over [t - w/2, t + w/2] (linear interpolation; NaN where the window
 /// leaves the signal's range).
-double box_mean(const TimeSeries& s, double t, double w);
-PressureStats pressure_stats(const TimeSeries& p, const MetricParams& mp = {});
+double boxMean(const TimeSeries& s, double t, double w);
+PressureStats pressureStats(const TimeSeries& p, const MetricParams& mp = {});
 
 /// A pressure signal s against a reference r (experiment or VOF).
 ///  peak_rel_error  = |peak_s - peak_r| / |peak_r|
@@ -57,8 +57,7 @@ struct PressureComparison {
   std::optional<double> window_begin, window_end;
   std::size_t window_samples = 0;
 };
-PressureComparison compare_pressure(const TimeSeries& s, const TimeSeries& r,
-                                    const MetricParams& mp = {});
+PressureComparison comparePressure(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp = {});
 
 /// Height signal on its own.
 ///  initial      = h(t_0), the first sample
@@ -68,7 +67,7 @@ struct HeightStats {
   double initial = 0, max = 0, max_time = 0;
   std::optional<double> arrival_time;
 };
-HeightStats height_stats(const TimeSeries& h, const MetricParams& mp = {});
+HeightStats heightStats(const TimeSeries& h, const MetricParams& mp = {});
 
 /// A height signal s against a reference r, over the common range [max(t0), min(t1)] at 1 kHz:
 ///  nmae             = mean_k |s(t_k) - r(t_k)| / max_k r(t_k)   (normalised mean abs error)
@@ -82,8 +81,7 @@ struct HeightComparison {
   double t_begin = 0, t_end = 0;
   std::size_t samples = 0;
 };
-HeightComparison compare_height(const TimeSeries& s, const TimeSeries& r,
-                                const MetricParams& mp = {});
+HeightComparison compareHeight(const TimeSeries& s, const TimeSeries& r, const MetricParams& mp = {});
 
 /// The part of a series within [t0, t1] (raw samples).
 TimeSeries clip(const TimeSeries& s, double t0, double t1);

@@ -25,7 +25,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-std::vector<std::string> split_ws(const std::string& s) {
+std::vector<std::string> splitWs(const std::string& s) {
   std::vector<std::string> out;
   std::istringstream is(s);
   std::string w;
@@ -33,17 +33,16 @@ std::vector<std::string> split_ws(const std::string& s) {
   return out;
 }
 
-double parse_number(const std::string& field, const std::filesystem::path& file, long line) {
+double parseNumber(const std::string& field, const std::filesystem::path& file, long line) {
   std::string f = trim(field);
   if (f.empty()) throw InputError(file, "empty field where a number was expected", line);
   char* end = nullptr;
   double d = std::strtod(f.c_str(), &end);
-  if (end != f.c_str() + f.size())
-    throw InputError(file, "'" + f + "' is not a number", line);
+  if (end != f.c_str() + f.size()) throw InputError(file, "'" + f + "' is not a number", line);
   return d;
 }
 
-std::vector<std::string> read_lines(const std::filesystem::path& file) {
+std::vector<std::string> readLines(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file, "cannot open file");
   std::vector<std::string> lines;

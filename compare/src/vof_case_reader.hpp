@@ -26,38 +26,38 @@ namespace overmps::compare {
 
 struct VofCase {
   std::filesystem::path dir;
-  std::map<std::string, TimeSeries> pressure;  ///< P1..
-  std::map<std::string, TimeSeries> height;    ///< H1..H4
+  std::map<std::string, TimeSeries> pressure;                      ///< P1..
+  std::map<std::string, TimeSeries> height;                        ///< H1..H4
   std::vector<std::pair<double, std::filesystem::path>> surfaces;  ///< time -> isosurface file
   std::optional<TimeSeries> water_volume;
-  std::optional<double> wall_time_s;       ///< ClockTime
-  std::optional<double> execution_time_s;  ///< ExecutionTime (CPU)
-  std::optional<double> end_time;          ///< last time of solverInfo (or of the log)
-  std::optional<long> steps;               ///< time steps: rows of solverInfo
+  std::optional<double> wall_time_s;            ///< ClockTime
+  std::optional<double> execution_time_s;       ///< ExecutionTime (CPU)
+  std::optional<double> end_time;               ///< last time of solverInfo (or of the log)
+  std::optional<long> steps;                    ///< time steps: rows of solverInfo
   std::optional<double> p_rgh_iterations_mean;  ///< of the first p_rgh solve of each step
   std::optional<long> p_rgh_iterations_max;
-  std::optional<long> cells;               ///< of the mesh
-  std::vector<std::string> missing;        ///< inputs not found, as relative paths
+  std::optional<long> cells;         ///< of the mesh
+  std::vector<std::string> missing;  ///< inputs not found, as relative paths
   std::vector<std::filesystem::path> files_read;
 };
 
 /// Throws InputError if `dir` is not a directory or a present file is malformed.
-VofCase read_vof_case(const std::filesystem::path& dir);
+VofCase readVofCase(const std::filesystem::path& dir);
 
 /// Height of water from a column of alpha probes (see above); empty if fewer than 2 probes.
-TimeSeries height_from_alpha_probes(const struct FoamTable& t, const std::filesystem::path& file);
+TimeSeries heightFromAlphaProbes(const struct FoamTable& t, const std::filesystem::path& file);
 
 /// Parses an interFoam log (wall/CPU time, last time step). Missing values stay empty.
-void read_interfoam_log(const std::filesystem::path& file, VofCase& c);
+void readInterfoamLog(const std::filesystem::path& file, VofCase& c);
 
 /// Reads postProcessing/solverInfo (`dir`): steps, end time, p_rgh iterations. Returns the
 /// files read (none: the values stay empty). Throws InputError on a malformed row.
-std::vector<std::filesystem::path> read_solver_info(const std::filesystem::path& dir, VofCase& c);
+std::vector<std::filesystem::path> readSolverInfo(const std::filesystem::path& dir, VofCase& c);
 
 /// The cell count in the header note of an OpenFOAM polyMesh/owner file (empty if none).
-std::optional<long> read_mesh_cells(const std::filesystem::path& owner);
+std::optional<long> readMeshCells(const std::filesystem::path& owner);
 
 /// The isosurface whose time is nearest `time` (nullptr if there is none).
-const std::pair<double, std::filesystem::path>* nearest_surface(const VofCase& c, double time);
+const std::pair<double, std::filesystem::path>* nearestSurface(const VofCase& c, double time);
 
 }  // namespace overmps::compare
