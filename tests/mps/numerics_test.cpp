@@ -11,6 +11,7 @@
 #include "regularisation/DynamicStabilisation.hpp"
 #include "regularisation/ParticleShifting.hpp"
 #include "support/lattice.hpp"
+#include "viscosity/ResidualViscosity.hpp"
 #include "wall/WallGuard.hpp"
 
 using namespace overmps;
@@ -267,4 +268,29 @@ TEST(SpacePotential, LatticeScalePutsTheSurfaceHalfASpacingAboveTheTopLayer) {
   EXPECT_NEAR(lhs, rhs, 1e-9 * lhs);
   // a surface placed a quarter spacing higher does not satisfy it
   EXPECT_GT(std::abs(lhs - l.c.spp_scale * (l.c.n0 - l.parts.n[i]) * rhoG * 0.75 * kL0), 0.3 * lhs);
+}
+
+TEST(ResidualViscosity, LeavesALinearFieldAloneAtASurfaceWhereTheLaplacianDragsIt) {
+  // The top layer of a half lattice: a one-sided neighbourhood, as at a surge front.
+  Lattice lat(kL0, 3, kRe, 0);
+  const Vec3 o = lat.parts.pos[lat.centre];
+  for (std::size_t i = 0; i < lat.parts.size(); ++i) {
+    const Vec3 d = lat.parts.pos[i] - o;
+    lat.parts.vel[i] = Vec3(3.0 + 40.0 * d.x() + 25.0 * d.z(), -10.0 * d.y(), 15.0 * d.z());
+  }
+  const double nu = 1e-3;
+  const ResidualViscosity visc(nu);
+  const Vec3 lap = nu * ops::laplacian(lat.parts.pos, lat.parts.vel, lat.nl, lat.c, lat.centre);
+  const Vec3 res = visc.accel(lat.parts, lat.nl, lat.c, lat.centre);
+  EXPECT_GT(lap.norm(), 1.0);  // the Laplacian of a linear field is not zero here
+  EXPECT_LT(res.norm(), 1e-9 * lap.norm());
+
+  // A particle moving against its neighbours is slowed, about as the Laplacian slows it.
+  const Vec3 kick(0.5, -0.2, 0.3);
+  lat.parts.vel[lat.centre] += kick;
+  const Vec3 damp = visc.accel(lat.parts, lat.nl, lat.c, lat.centre);
+  const Vec3 lapKick = nu * ops::laplacian(lat.parts.pos, lat.parts.vel, lat.nl, lat.c, lat.centre) - lap;
+  EXPECT_LT(damp.dot(kick), 0.0);
+  EXPECT_GT(damp.norm(), 0.3 * lapKick.norm());
+  EXPECT_LT(damp.norm(), 1.5 * lapKick.norm());
 }

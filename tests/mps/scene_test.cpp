@@ -228,9 +228,10 @@ TEST(SceneKeys, ModesAreWordsOfTheTable) {
       EXPECT_NE(std::string(e.what()).find("must be '" + c->choices[0] + "'"), std::string::npos) << e.what();
     }
   }
-  // numerics.gradient, .source, .shifting, .wall_pressure, .free_surface, output.vtk_precision,
-  // overlap.gradient, .virtual_neighbour, .band, .exchange
-  EXPECT_EQ(modes, 10);
+  // numerics.gradient, .source, .shifting, .wall_pressure, .free_surface,
+  // .artificial_viscosity_form, output.vtk_precision, overlap.gradient, .virtual_neighbour,
+  // .band, .exchange
+  EXPECT_EQ(modes, 11);
   EXPECT_EQ(loadSceneFromString(kGood, "g.yaml", {"numerics.gradient=conservative"}).numerics.gradient,
             Gradient::Conservative);
 }

@@ -24,6 +24,7 @@ enum class Source { Mixed, HighOrder, HighOrderEcs };       ///< numerics.source
 enum class Shifting { None, Fickian, Optimised };           ///< numerics.shifting
 enum class WallModel { Ppe, Pushing, Neumann };             ///< numerics.wall_pressure
 enum class FreeSurface { Dirichlet, SpacePotential };       ///< numerics.free_surface
+enum class ViscosityForm { Laplacian, Residual };          ///< numerics.artificial_viscosity_form
 enum class BandGradient { Difference, Conservative };       ///< overlap.gradient
 enum class VirtualNeighbour { Cell, Centroid };             ///< overlap.virtual_neighbour
 enum class Band { Buffer, Paper };                          ///< overlap.band
@@ -122,6 +123,10 @@ struct Numerics {
   /// The artificial viscosity also between fluid and wall particles (a wall friction). Measured
   /// (docs/validation.md): with it the P1 peak and still water are closer, without it H4 is.
   bool artificial_viscosity_at_walls = true;
+  /// The artificial viscosity's operator: "laplacian" (7), or "residual", the Laplacian of
+  /// what a fitted linear velocity field leaves, among fluid particles, which does not drag
+  /// a surge front (viscosity/ResidualViscosity.hpp); artificial_viscosity_at_walls is then moot.
+  ViscosityForm artificial_viscosity_form = ViscosityForm::Laplacian;
 };
 
 /// A region of interest with finer particles (section 3 of the paper).

@@ -1,5 +1,7 @@
 #include "sim/Factory.hpp"
 
+#include <cmath>
+
 #include "geometry/ParticleGenerator.hpp"
 #include "pressure/LaplacianPpe.hpp"
 #include "regularisation/Regulariser.hpp"
@@ -28,6 +30,9 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
                                                   m.wall->inGradient(), scene.density * scene.gravity,
                                                   n.free_surface == FreeSurface::SpacePotential);
   m.regularisers = makeRegularisers(scene);
+  if (n.artificial_viscosity_form == ViscosityForm::Residual && n.artificial_viscosity > 0)
+    m.viscosity = std::make_unique<ResidualViscosity>(n.artificial_viscosity * spacing *
+                                                      std::sqrt(scene.gravity.norm() * spacing));
   return std::make_unique<Level>(generateParticles(g), spacing,
                                  Level::Physics{scene.density, scene.viscosity, scene.gravity}, n,
                                  levelBounds(scene, spacing), std::move(m));

@@ -1,0 +1,29 @@
+#pragma once
+// An artificial viscosity that leaves a linear velocity field alone (numerics.artificial_viscosity_form).
+#include "level/Particles.hpp"
+#include "neighbors/NeighborList.hpp"
+#include "operators/LevelConstants.hpp"
+
+namespace overmps {
+
+/// Damps only what a linear velocity field does not explain. The Laplacian (7) of a linear
+/// field is zero on a full neighbourhood but not on a one-sided one: at a surge front, where
+/// u grows linearly toward the tip (Ritter's solution), nu lap u drags the tip back toward
+/// the slower water behind it. Here the velocity gradient is fitted first and only the
+/// residual is diffused:
+///   G_i = [sum_j w_ij (u_j - u_i) r_ij^T / r_ij^2] [sum_j w_ij r_ij r_ij^T / r_ij^2]^+,
+///   a_i = nu_a 2d / (n0 lambda) sum_j w_ij (u_j - u_i - G_i r_ij),
+/// sums over the fluid neighbours (no wall friction), w the Laplacian's kernel, ^+ the inverse
+/// on the eigen-directions the neighbourhood supports (a sheet or a chain is fitted along
+/// itself). Zero for any linear field on any neighbourhood; the lattice's noise modes
+/// (a particle against its neighbours) are damped as by the Laplacian.
+class ResidualViscosity {
+ public:
+  explicit ResidualViscosity(double nu) : nu_(nu) {}
+  Vec3 accel(const Particles& parts, const NeighborList& nl, const LevelConstants& c, std::size_t i) const;
+
+ private:
+  double nu_;
+};
+
+}  // namespace overmps
