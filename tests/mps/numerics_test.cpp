@@ -279,7 +279,7 @@ TEST(ResidualViscosity, LeavesALinearFieldAloneAtASurfaceWhereTheLaplacianDragsI
     lat.parts.vel[i] = Vec3(3.0 + 40.0 * d.x() + 25.0 * d.z(), -10.0 * d.y(), 15.0 * d.z());
   }
   const double nu = 1e-3;
-  const ResidualViscosity visc(nu);
+  const ResidualViscosity visc(nu, true);  // fluid only here: walls change nothing
   const Vec3 lap = nu * ops::laplacian(lat.parts.pos, lat.parts.vel, lat.nl, lat.c, lat.centre);
   const Vec3 res = visc.accel(lat.parts, lat.nl, lat.c, lat.centre);
   EXPECT_GT(lap.norm(), 1.0);  // the Laplacian of a linear field is not zero here

@@ -123,9 +123,10 @@ struct Numerics {
   /// The artificial viscosity also between fluid and wall particles (a wall friction). Measured
   /// (docs/validation.md): with it the P1 peak and still water are closer, without it H4 is.
   bool artificial_viscosity_at_walls = true;
-  /// The artificial viscosity's operator: "laplacian" (7), or "residual", the Laplacian of
-  /// what a fitted linear velocity field leaves, among fluid particles, which does not drag
-  /// a surge front (viscosity/ResidualViscosity.hpp); artificial_viscosity_at_walls is then moot.
+  /// The artificial viscosity's operator: "laplacian" (7), or "residual", among fluid
+  /// particles the Laplacian of what a fitted linear velocity field leaves, which does not drag
+  /// a surge front (viscosity/ResidualViscosity.hpp); artificial_viscosity_at_walls adds the
+  /// Laplacian's wall terms to either.
   ViscosityForm artificial_viscosity_form = ViscosityForm::Laplacian;
 };
 

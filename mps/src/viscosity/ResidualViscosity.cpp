@@ -35,12 +35,13 @@ Vec3 ResidualViscosity::accel(const Particles& parts, const NeighborList& nl, co
   const Mat3 g = b * eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
   Vec3 s = Vec3::Zero();
   for (auto j : row) {
-    if (parts.kind[j] != Kind::Fluid) continue;
+    const bool fluid = parts.kind[j] == Kind::Fluid;
+    if (!fluid && !walls_) continue;
     const Vec3 r = x[j] - x[i];
     const double r2 = r.squaredNorm();
     const double w = r2 > 0 ? c.w_lap(std::sqrt(r2)) : 0.0;
     if (w <= 0) continue;
-    s += w * (u[j] - u[i] - g * r);
+    s += fluid ? Vec3(w * (u[j] - u[i] - g * r)) : Vec3(w * (u[j] - u[i]));
   }
   return nu_ * 2.0 * LevelConstants::d / (c.n0_lap * c.lambda) * s;
 }

@@ -13,17 +13,20 @@ namespace overmps {
 /// residual is diffused:
 ///   G_i = [sum_j w_ij (u_j - u_i) r_ij^T / r_ij^2] [sum_j w_ij r_ij r_ij^T / r_ij^2]^+,
 ///   a_i = nu_a 2d / (n0 lambda) sum_j w_ij (u_j - u_i - G_i r_ij),
-/// sums over the fluid neighbours (no wall friction), w the Laplacian's kernel, ^+ the inverse
-/// on the eigen-directions the neighbourhood supports (a sheet or a chain is fitted along
-/// itself). Zero for any linear field on any neighbourhood; the lattice's noise modes
-/// (a particle against its neighbours) are damped as by the Laplacian.
+/// sums over the fluid neighbours, w the Laplacian's kernel, ^+ the inverse on the
+/// eigen-directions the neighbourhood supports (a sheet or a chain is fitted along itself).
+/// Zero for any linear field on any neighbourhood; the lattice's noise modes (a particle
+/// against its neighbours) are damped as by the Laplacian. With walls, the wall and dummy
+/// neighbours add their terms of (7), nu_a 2d / (n0 lambda) w_ij (u_j - u_i): the wall friction
+/// of the Laplacian form, kept apart from the fluid's drag on itself.
 class ResidualViscosity {
  public:
-  explicit ResidualViscosity(double nu) : nu_(nu) {}
+  ResidualViscosity(double nu, bool walls) : nu_(nu), walls_(walls) {}
   Vec3 accel(const Particles& parts, const NeighborList& nl, const LevelConstants& c, std::size_t i) const;
 
  private:
   double nu_;
+  bool walls_;
 };
 
 }  // namespace overmps
