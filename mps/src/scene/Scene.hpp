@@ -92,7 +92,12 @@ struct Numerics {
   Source source = Source::Mixed;
   /// m/s; > 0: the source acts over max(dt, l0 / c) instead of dt (time-scale correction),
   /// so that the pressure does not scale with 1/dt once dt < l0/c; 0: off.
-  double pressure_wave_speed = 0.0;
+  /// 40 m/s is about ten times the dam break's largest flow speed (the weakly compressible
+  /// rule, Monaghan 1994) and l0 / max_dt of the Kleefsman scenes at every spacing the bench
+  /// runs, so at those steps nothing changes; below them the impact no longer grows with 1/dt
+  /// (0.04 m, max_dt 0.5 ms: P1 1 ms peak +9 %, onset +2 ms against 1 ms; off: +13 %, -11 ms;
+  /// docs/validation.md, "Numerics: the variants").
+  double pressure_wave_speed = 40.0;
   /// In spacings; > 0: dynamic stabilisation of pairs closer than this (Tsuruta et al. 2013).
   double ds_distance = 0.0;
   /// Particle shifting: "none", "fickian" (Lind et al. 2012) or "optimised" (Khayyer, Gotoh &
