@@ -24,7 +24,7 @@ enum class Source { Mixed, HighOrder, HighOrderEcs };       ///< numerics.source
 enum class Shifting { None, Fickian, Optimised };           ///< numerics.shifting
 enum class WallModel { Ppe, Pushing, Neumann };             ///< numerics.wall_pressure
 enum class FreeSurface { Dirichlet, SpacePotential };       ///< numerics.free_surface
-enum class ViscosityForm { Laplacian, Residual };          ///< numerics.artificial_viscosity_form
+enum class ViscosityForm { Laplacian, Residual };           ///< numerics.artificial_viscosity_form
 enum class BandGradient { Difference, Conservative };       ///< overlap.gradient
 enum class VirtualNeighbour { Cell, Centroid };             ///< overlap.virtual_neighbour
 enum class Band { Buffer, Paper };                          ///< overlap.band

@@ -153,7 +153,8 @@ std::vector<SceneKey> makeTable() {
       {"numerics.artificial_viscosity_at_walls", SCENE_FIELD(numerics.artificial_viscosity_at_walls), any(), "",
        "the artificial viscosity also between fluid and wall particles (a wall friction)"},
       {"numerics.artificial_viscosity_form", SCENE_CHOICE(numerics.artificial_viscosity_form, "laplacian", "residual"),
-       any(), "", "the artificial viscosity's operator: the Laplacian; the Laplacian of the residual of a linear fit of u"},
+       any(), "",
+       "the artificial viscosity's operator: the Laplacian; the Laplacian of the residual of a linear fit of u"},
       {"numerics.free_surface", SCENE_CHOICE(numerics.free_surface, "dirichlet", "space_potential"), any(), "",
        "p = 0 on flagged surface particles; every particle in the PPE, a virtual p = 0 neighbour for missing weight"},
 
