@@ -119,3 +119,30 @@ TEST(StepFailure, RunJsonReportsTheStepUndone) {
   EXPECT_NEAR(j["lost"]["first_through_wall"]["time"].get<double>(), 0.2, 1e-12);
   EXPECT_EQ(j["lost"]["through_walls"].get<long>(), 0);  // none removed: the step was undone
 }
+
+// The time-scale correction (numerics.pressure_wave_speed): the pressure that stops water
+// moving into the floor grows as the step shrinks without it, and does not once dt < l0 / c.
+TEST(TimeScaleCorrection, TheImpactPressureDoesNotGrowAsTheStepShrinks) {
+  // The largest fluid pressure after one step, less that of the water at rest.
+  const auto impact = [](double c, double dt) {
+    double most[2] = {0, 0};
+    for (int moving = 0; moving < 2; ++moving) {
+      Simulation sim(loadScene(std::string(OVERMPS_CASES) + "/hydrostatic.yaml",
+                               {"numerics.pressure_wave_speed=" + std::to_string(c)}));
+      auto& p = sim.coarse().particles();
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (moving && p.kind[i] == Kind::Fluid) p.vel[i] = Vec3(0, 0, -1.0);  // 1 m/s toward the floor
+      EXPECT_TRUE(sim.step(dt));
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == Kind::Fluid) most[moving] = std::max(most[moving], p.p[i]);
+    }
+    return most[1] - most[0];
+  };
+  // l0 = 0.05 m: l0 / 40 m/s = 1.25 ms, above both steps.
+  const double off = impact(0, 2.5e-4) / impact(0, 5e-4);
+  const double on = impact(40, 2.5e-4) / impact(40, 5e-4);
+  // Measured: 1.50 without, 0.75 with (the density-error share of the source falls with dt).
+  EXPECT_GT(off, 1.25) << "without the correction the halved step raises the impact";
+  EXPECT_LT(on, 1.0) << "with it the halved step does not raise the impact";
+  EXPECT_GT(impact(40, 5e-4), 0.0);
+}
