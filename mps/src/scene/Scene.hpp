@@ -93,8 +93,9 @@ struct Numerics {
   /// m/s; > 0: the source acts over max(dt, l0 / c) instead of dt (time-scale correction),
   /// so that the pressure does not scale with 1/dt once dt < l0/c; 0: off.
   /// 40 m/s is about ten times the dam break's largest flow speed (the weakly compressible
-  /// rule, Monaghan 1994) and l0 / max_dt of the Kleefsman scenes at every spacing the bench
-  /// runs, so at those steps nothing changes; below them the impact no longer grows with 1/dt
+  /// rule, Monaghan 1994) and l0 / max_dt of the Kleefsman runs at 0.04-0.02 m as the bench
+  /// makes them, so there nothing changes; at 0.05 m with a 1 ms step it acts (l0 / c =
+  /// 1.25 ms), and below l0 / c the impact no longer grows with 1/dt
   /// (0.04 m, max_dt 0.5 ms: P1 1 ms peak +9 %, onset +2 ms against 1 ms; off: +13 %, -11 ms;
   /// docs/validation.md, "Numerics: the variants").
   double pressure_wave_speed = 40.0;
