@@ -12,6 +12,7 @@
 #include "regularisation/ParticleShifting.hpp"
 #include "support/lattice.hpp"
 #include "viscosity/ResidualViscosity.hpp"
+#include "viscosity/WallSlip.hpp"
 #include "wall/WallGuard.hpp"
 
 using namespace overmps;
@@ -293,4 +294,40 @@ TEST(ResidualViscosity, LeavesALinearFieldAloneAtASurfaceWhereTheLaplacianDragsI
   EXPECT_LT(damp.dot(kick), 0.0);
   EXPECT_GT(damp.norm(), 0.3 * lapKick.norm());
   EXPECT_LT(damp.norm(), 1.5 * lapKick.norm());
+}
+
+// Water over a floor (the lattice's lower half made wall): sliding along the floor, the
+// Laplacian's wall terms brake it and the free-slip terms do not; moving into the floor, both
+// damp it alike; the residual form takes the same wall terms.
+TEST(WallSlipViscosity, BrakesNothingAlongTheWallAndDampsMotionIntoIt) {
+  Lattice lat(kL0, 3, kRe);
+  for (std::size_t i = 0; i < lat.parts.size(); ++i)
+    if (lat.parts.pos[i].z() < -0.5 * kL0) lat.parts.kind[i] = Kind::Wall;
+  auto move = [&](const Vec3& u) {
+    for (std::size_t i = 0; i < lat.parts.size(); ++i)
+      lat.parts.vel[i] = lat.parts.kind[i] == Kind::Fluid ? u : Vec3::Zero();
+  };
+  auto noslip = [&] {  // the Laplacian's wall terms of (7)
+    return Vec3(ops::laplacian(lat.parts.pos, lat.parts.vel, lat.nl, lat.c, lat.centre) -
+                ops::laplacianAmongFluid(lat.parts, lat.parts.vel, lat.nl, lat.c, lat.centre));
+  };
+  auto slip = [&] { return viscosity::wallSlipTerm(lat.parts, lat.nl, lat.c, lat.centre); };
+
+  move(Vec3(1.0, 0.0, 0.0));
+  EXPECT_LT(noslip().x(), -100.0);  // 2d/(n0 lambda) sum_w w: of order 1/l0^2
+  EXPECT_LT(slip().norm(), 1e-9 * noslip().norm());
+
+  move(Vec3(0.0, 0.0, -0.5));
+  EXPECT_GT(slip().z(), 50.0);  // against the motion
+  EXPECT_NEAR(slip().z(), noslip().z(), 1e-9 * std::abs(noslip().z()));
+  EXPECT_LT(Vec3(slip().x(), slip().y(), 0.0).norm(), 1e-9 * std::abs(slip().z()));
+
+  // the residual form: the same wall terms added to its fluid ones (zero for a uniform field)
+  const double nu = 1e-3;
+  move(Vec3(1.0, 0.0, -0.5));
+  const Vec3 resNoslip = ResidualViscosity(nu, true).accel(lat.parts, lat.nl, lat.c, lat.centre);
+  const Vec3 resSlip = ResidualViscosity(nu, true, true).accel(lat.parts, lat.nl, lat.c, lat.centre);
+  EXPECT_NEAR(resNoslip.x(), nu * noslip().x(), 1e-9 * std::abs(nu * noslip().x()));
+  EXPECT_NEAR(resSlip.x(), 0.0, 1e-9 * std::abs(resNoslip.x()));
+  EXPECT_NEAR(resSlip.z(), resNoslip.z(), 1e-9 * std::abs(resNoslip.z()));
 }

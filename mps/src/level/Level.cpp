@@ -6,6 +6,7 @@
 
 #include "operators/Operators.hpp"
 #include "output/Checkpoint.hpp"
+#include "viscosity/WallSlip.hpp"
 
 namespace overmps {
 namespace {
@@ -129,7 +130,8 @@ std::pair<double, double> Level::explicitStep(double dt) {
   // walls or among fluid particles only.
   const double nuA = num_.artificial_viscosity * c_.l0 * std::sqrt(phys_.gravity.norm() * c_.l0);
   const bool residual = m_.viscosity != nullptr;
-  const bool atWalls = num_.artificial_viscosity_at_walls && !residual;
+  const bool slip = num_.artificial_viscosity_at_walls && num_.artificial_viscosity_wall_slip;
+  const bool atWalls = num_.artificial_viscosity_at_walls && !residual && !slip;
   const double nu = phys_.viscosity + (atWalls ? nuA : 0.0);
   const bool viscous = (nu > 0 || nuA > 0) && nl_.start.size() == n + 1;
   const long nf = long(fluidIdx_.size());
@@ -144,6 +146,7 @@ std::pair<double, double> Level::explicitStep(double dt) {
         av += m_.viscosity->accel(parts_, nl_, c_, i);
       else if (nuA > 0 && !atWalls)
         av += nuA * ops::laplacianAmongFluid(parts_, parts_.vel, nl_, c_, i);
+      if (slip && nuA > 0 && !residual) av += nuA * viscosity::wallSlipTerm(parts_, nl_, c_, i);
       a += av;
       work += (parts_.vel[i] + 0.5 * dt * a).dot(dt * av);
     }

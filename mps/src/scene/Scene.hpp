@@ -129,6 +129,9 @@ struct Numerics {
   /// The artificial viscosity also between fluid and wall particles (a wall friction). Measured
   /// (docs/validation.md): with it the P1 peak and still water are closer, without it H4 is.
   bool artificial_viscosity_at_walls = true;
+  /// With artificial_viscosity_at_walls, its wall terms damp only the velocity along the
+  /// wall's normal: a free-slip wall for the artificial term (viscosity/WallSlip.hpp).
+  bool artificial_viscosity_wall_slip = false;
   /// The artificial viscosity's operator: "laplacian" (7), or "residual", among fluid
   /// particles the Laplacian of what a fitted linear velocity field leaves, which does not drag
   /// a surge front (viscosity/ResidualViscosity.hpp); artificial_viscosity_at_walls adds the

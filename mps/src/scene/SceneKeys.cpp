@@ -152,6 +152,8 @@ std::vector<SceneKey> makeTable() {
        "alpha of an added viscosity alpha l0 sqrt(|g| l0); 0: off"},
       {"numerics.artificial_viscosity_at_walls", SCENE_FIELD(numerics.artificial_viscosity_at_walls), any(), "",
        "the artificial viscosity also between fluid and wall particles (a wall friction)"},
+      {"numerics.artificial_viscosity_wall_slip", SCENE_FIELD(numerics.artificial_viscosity_wall_slip), any(), "",
+       "its wall terms damp only the velocity along the wall's normal (free slip, Adami et al. 2012)"},
       {"numerics.artificial_viscosity_form", SCENE_CHOICE(numerics.artificial_viscosity_form, "laplacian", "residual"),
        any(), "",
        "the artificial viscosity's operator: the Laplacian; the Laplacian of the residual of a linear fit of u"},

@@ -32,7 +32,8 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
   m.regularisers = makeRegularisers(scene);
   if (n.artificial_viscosity_form == ViscosityForm::Residual && n.artificial_viscosity > 0)
     m.viscosity = std::make_unique<ResidualViscosity>(
-        n.artificial_viscosity * spacing * std::sqrt(scene.gravity.norm() * spacing), n.artificial_viscosity_at_walls);
+        n.artificial_viscosity * spacing * std::sqrt(scene.gravity.norm() * spacing), n.artificial_viscosity_at_walls,
+        n.artificial_viscosity_wall_slip);
   return std::make_unique<Level>(generateParticles(g), spacing,
                                  Level::Physics{scene.density, scene.viscosity, scene.gravity}, n,
                                  levelBounds(scene, spacing), std::move(m));

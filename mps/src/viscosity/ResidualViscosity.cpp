@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "viscosity/WallSlip.hpp"
+
 namespace overmps {
 
 namespace {
@@ -36,14 +38,15 @@ Vec3 ResidualViscosity::accel(const Particles& parts, const NeighborList& nl, co
   Vec3 s = Vec3::Zero();
   for (auto j : row) {
     const bool fluid = parts.kind[j] == Kind::Fluid;
-    if (!fluid && !walls_) continue;
+    if (!fluid && (!walls_ || slip_)) continue;
     const Vec3 r = x[j] - x[i];
     const double r2 = r.squaredNorm();
     const double w = r2 > 0 ? c.w_lap(std::sqrt(r2)) : 0.0;
     if (w <= 0) continue;
     s += fluid ? Vec3(w * (u[j] - u[i] - g * r)) : Vec3(w * (u[j] - u[i]));
   }
-  return nu_ * 2.0 * LevelConstants::d / (c.n0_lap * c.lambda) * s;
+  const Vec3 a_fluid = nu_ * 2.0 * LevelConstants::d / (c.n0_lap * c.lambda) * s;
+  return walls_ && slip_ ? Vec3(a_fluid + nu_ * viscosity::wallSlipTerm(parts, nl, c, i)) : a_fluid;
 }
 
 }  // namespace overmps

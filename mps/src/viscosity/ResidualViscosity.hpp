@@ -18,15 +18,17 @@ namespace overmps {
 /// Zero for any linear field on any neighbourhood; the lattice's noise modes (a particle
 /// against its neighbours) are damped as by the Laplacian. With walls, the wall and dummy
 /// neighbours add their terms of (7), nu_a 2d / (n0 lambda) w_ij (u_j - u_i): the wall friction
-/// of the Laplacian form, kept apart from the fluid's drag on itself.
+/// of the Laplacian form, kept apart from the fluid's drag on itself; with `slip` only their
+/// part along the wall's normal (viscosity/WallSlip.hpp).
 class ResidualViscosity {
  public:
-  ResidualViscosity(double nu, bool walls) : nu_(nu), walls_(walls) {}
+  ResidualViscosity(double nu, bool walls, bool slip = false) : nu_(nu), walls_(walls), slip_(slip) {}
   Vec3 accel(const Particles& parts, const NeighborList& nl, const LevelConstants& c, std::size_t i) const;
 
  private:
   double nu_;
   bool walls_;
+  bool slip_;
 };
 
 }  // namespace overmps
