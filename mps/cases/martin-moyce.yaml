@@ -1,5 +1,5 @@
 # The classical dam break of Martin & Moyce (1952) in a slab: a column a wide and 2a tall
-# (n^2 = 2, the geometry of Koshizuka & Oka 1996, a = 0.146 m) collapses along a dry floor; the
+# (n^2 = 2, the geometry of Koshizuka & Oka 1996, a = 0.146 m) collapses along a dry floor 10 a long; the
 # surge front x(t) in run.json "diagnostics" (x_max, the leading edge) against the measured
 # values (docs/validation.md), Z = x_front / a against T = t sqrt(2 g / a).
 # The slab is 4 spacings across (walls on both sides), so the flow is nearly 2-D; the artificial
@@ -8,7 +8,7 @@
 name: martin-moyce
 physics: {density: 1000.0, viscosity: 1.01e-6, gravity: [0.0, 0.0, -9.8]}
 geometry:
-  tank: {min: [0.0, 0.0, 0.0], max: [0.584, 0.0292, 0.5], open_top: true}
+  tank: {min: [0.0, 0.0, 0.0], max: [1.46, 0.0292, 0.5], open_top: true}
 fluid:
   - {min: [0.0, 0.0, 0.0], max: [0.146, 0.0292, 0.292]}
 resolution: {spacing: 0.0073}
