@@ -121,6 +121,51 @@ TEST(SceneLoader, ProbesOutsideTheTankOrInsideAnObstacle) {
   EXPECT_EQ(badScene("H1: [0.2, 0.25]", "H1: [0.2, 0.75]").key(), "probes.height.H1");
 }
 
+// overlap.around: the region is the probes' bounding box (a height probe's column from the
+// floor to the highest water), grown by margin coarse spacings, clipped to the tank.
+TEST(SceneLoader, OverlapAroundBuildsTheRegionAroundTheProbes) {
+  std::string text = std::string(kGood) + "overlap: {spacing: 0.025, around: [P1, H1], margin: 2}\n";
+  const auto s = loadSceneFromString(text, "around.yaml");
+  ASSERT_TRUE(s.overlap);
+  const Box& r = s.overlap->region;
+  const double m = 2 * 0.05;
+  EXPECT_DOUBLE_EQ(r.min.x(), 0.2 - m);  // H1's x
+  EXPECT_DOUBLE_EQ(r.max.x(), 0.6 + m);  // P1's x
+  EXPECT_DOUBLE_EQ(r.min.y(), 0.2 - m);  // P1's y
+  EXPECT_DOUBLE_EQ(r.max.y(), 0.25 + m);
+  EXPECT_DOUBLE_EQ(r.min.z(), 0.0);       // clipped to the floor
+  EXPECT_DOUBLE_EQ(r.max.z(), 0.3 + m);  // the water's top
+  // a margin that reaches past the tank is clipped to it
+  const auto wide = loadSceneFromString(std::string(kGood) + "overlap: {spacing: 0.025, around: [P1], margin: 20}\n",
+                                        "around.yaml");
+  EXPECT_DOUBLE_EQ(wide.overlap->region.max.x(), 1.0);
+  EXPECT_DOUBLE_EQ(wide.overlap->region.min.y(), 0.0);
+}
+
+TEST(SceneLoader, OverlapAroundNamesAProbeOrTheLineAndKeyAreGiven) {
+  const std::string base = std::string(kGood) + "overlap:\n  spacing: 0.025\n";
+  auto bad = [&](const std::string& tail) {
+    try {
+      loadSceneFromString(base + tail, "around.yaml");
+    } catch (const SceneError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "accepted: " << tail;
+    return SceneError("", 0, "", "");
+  };
+  const auto unknown = bad("  around: [P1, H7]\n");
+  EXPECT_EQ(unknown.key(), "overlap.around[1]");
+  EXPECT_EQ(unknown.line(), 17);
+  EXPECT_NE(std::string(unknown.what()).find("H7"), std::string::npos);
+  EXPECT_EQ(bad("  around: [P1]\n  region: {min: [0.0, 0.0, 0.0], max: [0.5, 0.5, 0.3]}\n").key(), "overlap.around");
+  EXPECT_EQ(bad("  band_layers: 2\n").key(), "overlap");
+  EXPECT_EQ(bad("  around: []\n").key(), "overlap.around");
+  // a region built too thin for its band is refused as a given one would be, with the box it built
+  const auto thin = bad("  around: [P1]\n  margin: 0.5\n");
+  EXPECT_EQ(thin.key(), "overlap.around");
+  EXPECT_NE(std::string(thin.what()).find("built:"), std::string::npos);
+}
+
 TEST(SceneLoader, MissingRequiredKeyAndMissingFile) {
   EXPECT_EQ(badScene("time: {end: 1.0}", "time: {courant: 0.2}").key(), "time.end");
   try {

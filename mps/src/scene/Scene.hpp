@@ -143,6 +143,11 @@ struct Numerics {
 struct Overlap {
   double spacing = 0;
   Box region;
+  /// Probe names the region is built around instead of a given `region`: their bounding box
+  /// (a height probe's whole column up to the highest water) grown by `margin` coarse spacings
+  /// and clipped to the tank (scene/SceneLoader.cpp, regionAround).
+  std::vector<std::string> around;
+  double margin = 3.0;
   int band_layers = 3;  ///< depth of the imaginary cells along the truncated faces, in cells
   double chi0 = 0.5;    ///< a cell is covered by coarse fluid when chi = V_cover/V_cell > chi0
   /// Gradient in imaginary cells: "difference", eq. (17), p_j - p_cell; or "conservative", the

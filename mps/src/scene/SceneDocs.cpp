@@ -106,6 +106,8 @@ Json keySchema(const SceneKey& k) {
           return vecSchema(3);
         else if constexpr (std::is_same_v<V, Field<Box>>)
           return boxSchema(k.path);
+        else if constexpr (std::is_same_v<V, Field<std::vector<std::string>>>)
+          return {{"type", "array"}, {"items", {{"type", "string"}}}};
         else if constexpr (std::is_same_v<V, Field<std::vector<Box>>>) {
           Json a{{"type", "array"}, {"items", boxSchema(k.path)}};
           if (k.range.kind == Range::Kind::NonEmpty) a["minItems"] = 1;

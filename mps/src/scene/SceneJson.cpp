@@ -41,6 +41,10 @@ nlohmann::ordered_json sceneKeyValue(const SceneKey& k, const Scene& scene) {
           return vec(v(s));
         } else if constexpr (std::is_same_v<V, Field<Box>>) {
           return box(v(s));
+        } else if constexpr (std::is_same_v<V, Field<std::vector<std::string>>>) {
+          auto a = nlohmann::ordered_json::array();
+          for (const auto& w : v(s)) a.push_back(w);
+          return a;
         } else if constexpr (std::is_same_v<V, Field<std::vector<Box>>>) {
           auto a = nlohmann::ordered_json::array();
           for (const auto& b : v(s)) a.push_back(box(b));

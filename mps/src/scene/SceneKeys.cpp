@@ -162,7 +162,12 @@ std::vector<SceneKey> makeTable() {
 
       {"overlap", kOverlap, any(), "", "a finer region (section 3 of the paper); absent: uniform"},
       {"overlap.spacing", SCENE_FIELD(overlap->spacing), positive(), "m", "fine particle spacing", true},
-      {"overlap.region", SCENE_FIELD(overlap->region), any(), "m", "the fine region", true},
+      {"overlap.region", SCENE_FIELD(overlap->region), any(), "m", "the fine region (or overlap.around)"},
+      {"overlap.around", SCENE_FIELD(overlap->around), any(), "",
+       "probe names: the region is their bounding box (a height probe's column up to the highest water) "
+       "grown by margin, clipped to the tank; instead of region"},
+      {"overlap.margin", SCENE_FIELD(overlap->margin), nonNegative(), "coarse spacings",
+       "how far the region built by overlap.around reaches past its probes"},
       {"overlap.band_layers", SCENE_FIELD(overlap->band_layers), closed(1, 10), "cells",
        "depth of the imaginary cells along the region's faces inside the tank"},
       {"overlap.chi0", SCENE_FIELD(overlap->chi0), open(0, 1), "",
@@ -264,6 +269,7 @@ std::string SceneKey::typeName() const {
     std::string operator()(Field<Vec3>) const { return "[x, y, z]"; }
     std::string operator()(Field<Box>) const { return "box {min: [x, y, z], max: [x, y, z]}"; }
     std::string operator()(Field<std::vector<Box>>) const { return "list of boxes"; }
+    std::string operator()(Field<std::vector<std::string>>) const { return "list of names"; }
     std::string operator()(Field<std::vector<PressureProbe>>) const { return "name: [x, y, z], ..."; }
     std::string operator()(Field<std::vector<HeightProbe>>) const { return "name: [x, y], ..."; }
   } v;

@@ -122,6 +122,10 @@ class TableReader {
             for (const auto* c : kids) extra.push_back(c->name());
             v(s_) = r_.box(n, key, extra);
             readChildren(n, kids);
+          } else if constexpr (std::is_same_v<V, Field<std::vector<std::string>>>) {
+            if (!n.IsSequence()) r_.fail(n, key, "expected a list of names");
+            v(s_).clear();
+            for (std::size_t i = 0; i < n.size(); ++i) v(s_).push_back(r_.string(n[i], key + "[" + std::to_string(i) + "]"));
           } else if constexpr (std::is_same_v<V, Field<std::vector<Box>>>) {
             const bool nonEmpty = k.range.kind == Range::Kind::NonEmpty;
             if (!n.IsSequence() || (nonEmpty && n.size() == 0))
@@ -165,6 +169,50 @@ class TableReader {
 
 bool insideAnyObstacle(const Scene& s, const Vec3& p) {
   return std::any_of(s.obstacles.begin(), s.obstacles.end(), [&](const Box& b) { return b.containsOpen(p); });
+}
+
+/// overlap.around: the bounding box of the named probes (a height probe is its column, from
+/// the tank's floor to the highest initial water, which is as high as the water it measures can
+/// stand), grown by margin coarse spacings and clipped to the tank.
+std::string fmtBox(const Box& b) {
+  auto v = [](const Vec3& p) { return "[" + fmt(p.x()) + ", " + fmt(p.y()) + ", " + fmt(p.z()) + "]"; };
+  return v(b.min) + " to " + v(b.max);
+}
+
+Box regionAround(const SceneReader& r, const YAML::Node& on, const Scene& s) {
+  const auto& o = *s.overlap;
+  const auto& list = on["around"];
+  if (o.around.empty()) r.fail(list, "overlap.around", "must name at least one probe");
+  double top = s.tank.min.z();
+  for (const auto& f : s.fluid) top = std::max(top, f.max.z());
+  Box b{Vec3::Constant(std::numeric_limits<double>::infinity()), Vec3::Constant(-std::numeric_limits<double>::infinity())};
+  auto add = [&](const Vec3& p) {
+    b.min = b.min.cwiseMin(p);
+    b.max = b.max.cwiseMax(p);
+  };
+  for (std::size_t i = 0; i < o.around.size(); ++i) {
+    const std::string& name = o.around[i];
+    const auto pp = std::find_if(s.pressure_probes.begin(), s.pressure_probes.end(),
+                                 [&](const PressureProbe& q) { return q.name == name; });
+    const auto hp = std::find_if(s.height_probes.begin(), s.height_probes.end(),
+                                 [&](const HeightProbe& q) { return q.name == name; });
+    if (pp != s.pressure_probes.end()) {
+      add(pp->position);
+    } else if (hp != s.height_probes.end()) {
+      add(Vec3(hp->x, hp->y, s.tank.min.z()));
+      add(Vec3(hp->x, hp->y, top));
+    } else {
+      std::string names;
+      for (const auto& q : s.pressure_probes) names += (names.empty() ? "" : ", ") + q.name;
+      for (const auto& q : s.height_probes) names += (names.empty() ? "" : ", ") + q.name;
+      r.fail(list[i], "overlap.around[" + std::to_string(i) + "]",
+             "'" + name + "' is not a probe of this scene (" + (names.empty() ? "it has none" : "probes: " + names) + ")");
+    }
+  }
+  const Vec3 grow = Vec3::Constant(o.margin * s.spacing);
+  b.min = (b.min - grow).cwiseMax(s.tank.min);
+  b.max = (b.max + grow).cwiseMin(s.tank.max);
+  return b;
 }
 
 /// Refuses a scene whose particles would not fit: the estimate (scene/Footprint.hpp) against
@@ -238,11 +286,28 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
       r.fail(hp[h.name], key, "probe lies outside the tank");
   }
   if (s.overlap) {
-    const auto& o = *s.overlap;
     const auto& on = root["overlap"];
+    // An empty around beside a region is the resolved scene's (run.json) way of saying "not
+    // used"; a region beside a non-empty around must be the one it builds (the resolved scene
+    // again, loaded back).
+    const bool region = on["region"].IsDefined();
+    const bool around = !s.overlap->around.empty() || (on["around"].IsDefined() && !region);
+    if (!region && !around) r.fail(on, "overlap", "needs a region: overlap.region, or overlap.around with probe names");
+    if (around) {
+      const Box built = regionAround(r, on, s);
+      const Box& given = s.overlap->region;
+      if (region && (built.min != given.min || built.max != given.max))
+        r.fail(on["around"], "overlap.around",
+               "give overlap.region or overlap.around, not both (around builds " + fmtBox(built) + ")");
+      s.overlap->region = built;
+    }
+    const auto& o = *s.overlap;
+    const YAML::Node rn = on[around ? "around" : "region"];
+    const std::string rk = around ? "overlap.around" : "overlap.region";
+    const std::string built = around ? " (built: " + fmtBox(o.region) + ")" : "";
     if (!(o.spacing < s.spacing)) r.fail(on["spacing"], "overlap.spacing", "must be finer than resolution.spacing");
     if (!(t.contains(o.region.min) && t.contains(o.region.max)))
-      r.fail(on["region"], "overlap.region", "region lies outside the tank");
+      r.fail(rn, rk, "region lies outside the tank" + built);
     // Imaginary cells line the region band_layers deep from each truncated face: a narrower
     // region would be all band and no interior.
     const int fineCells = 2 * o.band_layers + 2;
@@ -250,12 +315,12 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
       const std::string axis(1, "xyz"[a]);
       const double w = o.region.size()[a];
       if (w < 4 * s.spacing)
-        r.fail(on["region"], "overlap.region",
-               "region is smaller than four coarse spacings across (" + fmt(w) + " m along " + axis + ")");
+        r.fail(rn, rk,
+               "region is smaller than four coarse spacings across (" + fmt(w) + " m along " + axis + ")" + built);
       if (w < fineCells * o.spacing)
-        r.fail(on["region"], "overlap.region",
+        r.fail(rn, rk,
                "region is smaller than 2 band_layers + 2 = " + std::to_string(fineCells) + " fine spacings across (" +
-                   fmt(w) + " m along " + axis + ")");
+                   fmt(w) + " m along " + axis + ")" + built);
     }
   }
   checkFits(r, root, s);
