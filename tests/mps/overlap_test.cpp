@@ -167,8 +167,15 @@ struct FaceBalance {
 std::vector<FaceBalance> runThroughFront(const std::string& exchange, double& drift) {
   const std::string scene = std::string(OVERMPS_CASES) + "/../../tests/stress/scenes/overlap-overturn.yaml";
   Simulation sim(loadScene(scene, {"overlap.exchange=" + exchange, "output.vtk_interval=0"}));
+  // A dry region costs nothing: until the front comes (after 0.4 s) the fine level is not stepped.
+  const double explicitBefore = sim.overlap()->fine().times().explicit_s;
+  while (sim.time() < 0.3 - 1e-9)
+    if (!sim.step(sim.nextDt())) ADD_FAILURE() << "step failed at " << sim.time();
+  EXPECT_EQ(sim.overlap()->fine().particles().count(Kind::Fluid), 0u);
+  EXPECT_EQ(sim.overlap()->fine().times().explicit_s, explicitBefore);
   while (sim.time() < 0.7 - 1e-9)
     if (!sim.step(sim.nextDt())) ADD_FAILURE() << "step failed at " << sim.time();
+  EXPECT_GT(sim.overlap()->fine().times().explicit_s, explicitBefore);
   const auto& ex = sim.overlap()->exchange();
   const double ratio = 8.0;  // (0.05 / 0.025)^3
   std::vector<FaceBalance> faces;

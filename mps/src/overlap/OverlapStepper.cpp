@@ -37,6 +37,11 @@ OverlapStepper::Advanced OverlapStepper::advance(double dt) {
     cells_.setTheta(double(k) / sub);
     const int born = exchange_.birth(*fine_, dt / sub);
     stats_.births += born;
+    // A dry region costs nothing: no fine water, nothing to step (its walls stand still).
+    if (born == 0 && fine_->particles().count(Kind::Fluid) == 0) {
+      ++stats_.substeps;
+      continue;
+    }
     if (born > 0) fine_->rebuildNeighbors();
     fine_->step(dt / sub);
     stats_.removals += exchange_.removal(*fine_);
