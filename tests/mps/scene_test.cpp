@@ -133,11 +133,11 @@ TEST(SceneLoader, OverlapAroundBuildsTheRegionAroundTheProbes) {
   EXPECT_DOUBLE_EQ(r.max.x(), 0.6 + m);  // P1's x
   EXPECT_DOUBLE_EQ(r.min.y(), 0.2 - m);  // P1's y
   EXPECT_DOUBLE_EQ(r.max.y(), 0.25 + m);
-  EXPECT_DOUBLE_EQ(r.min.z(), 0.0);       // clipped to the floor
+  EXPECT_DOUBLE_EQ(r.min.z(), 0.0);      // clipped to the floor
   EXPECT_DOUBLE_EQ(r.max.z(), 0.3 + m);  // the water's top
   // a margin that reaches past the tank is clipped to it
-  const auto wide = loadSceneFromString(std::string(kGood) + "overlap: {spacing: 0.025, around: [P1], margin: 20}\n",
-                                        "around.yaml");
+  const auto wide =
+      loadSceneFromString(std::string(kGood) + "overlap: {spacing: 0.025, around: [P1], margin: 20}\n", "around.yaml");
   EXPECT_DOUBLE_EQ(wide.overlap->region.max.x(), 1.0);
   EXPECT_DOUBLE_EQ(wide.overlap->region.min.y(), 0.0);
 }

@@ -59,8 +59,7 @@ struct ChoiceSet {
 
 using KeyValue = std::variant<Section, Field<double>, Field<int>, Field<bool>, Field<std::string>, Choice, ChoiceSet,
                               Field<Vec3>, Field<Box>, Field<std::vector<Box>>, Field<std::vector<std::string>>,
-                              Field<std::vector<PressureProbe>>,
-                              Field<std::vector<HeightProbe>>>;
+                              Field<std::vector<PressureProbe>>, Field<std::vector<HeightProbe>>>;
 
 /// One scene key: its dotted path, where its value lives, what it accepts, its units and meaning.
 struct SceneKey {

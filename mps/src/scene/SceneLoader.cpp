@@ -125,7 +125,8 @@ class TableReader {
           } else if constexpr (std::is_same_v<V, Field<std::vector<std::string>>>) {
             if (!n.IsSequence()) r_.fail(n, key, "expected a list of names");
             v(s_).clear();
-            for (std::size_t i = 0; i < n.size(); ++i) v(s_).push_back(r_.string(n[i], key + "[" + std::to_string(i) + "]"));
+            for (std::size_t i = 0; i < n.size(); ++i)
+              v(s_).push_back(r_.string(n[i], key + "[" + std::to_string(i) + "]"));
           } else if constexpr (std::is_same_v<V, Field<std::vector<Box>>>) {
             const bool nonEmpty = k.range.kind == Range::Kind::NonEmpty;
             if (!n.IsSequence() || (nonEmpty && n.size() == 0))
@@ -185,7 +186,8 @@ Box regionAround(const SceneReader& r, const YAML::Node& on, const Scene& s) {
   if (o.around.empty()) r.fail(list, "overlap.around", "must name at least one probe");
   double top = s.tank.min.z();
   for (const auto& f : s.fluid) top = std::max(top, f.max.z());
-  Box b{Vec3::Constant(std::numeric_limits<double>::infinity()), Vec3::Constant(-std::numeric_limits<double>::infinity())};
+  Box b{Vec3::Constant(std::numeric_limits<double>::infinity()),
+        Vec3::Constant(-std::numeric_limits<double>::infinity())};
   auto add = [&](const Vec3& p) {
     b.min = b.min.cwiseMin(p);
     b.max = b.max.cwiseMax(p);
@@ -205,8 +207,9 @@ Box regionAround(const SceneReader& r, const YAML::Node& on, const Scene& s) {
       std::string names;
       for (const auto& q : s.pressure_probes) names += (names.empty() ? "" : ", ") + q.name;
       for (const auto& q : s.height_probes) names += (names.empty() ? "" : ", ") + q.name;
-      r.fail(list[i], "overlap.around[" + std::to_string(i) + "]",
-             "'" + name + "' is not a probe of this scene (" + (names.empty() ? "it has none" : "probes: " + names) + ")");
+      r.fail(
+          list[i], "overlap.around[" + std::to_string(i) + "]",
+          "'" + name + "' is not a probe of this scene (" + (names.empty() ? "it has none" : "probes: " + names) + ")");
     }
   }
   const Vec3 grow = Vec3::Constant(o.margin * s.spacing);
@@ -306,8 +309,7 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
     const std::string rk = around ? "overlap.around" : "overlap.region";
     const std::string built = around ? " (built: " + fmtBox(o.region) + ")" : "";
     if (!(o.spacing < s.spacing)) r.fail(on["spacing"], "overlap.spacing", "must be finer than resolution.spacing");
-    if (!(t.contains(o.region.min) && t.contains(o.region.max)))
-      r.fail(rn, rk, "region lies outside the tank" + built);
+    if (!(t.contains(o.region.min) && t.contains(o.region.max))) r.fail(rn, rk, "region lies outside the tank" + built);
     // Imaginary cells line the region band_layers deep from each truncated face: a narrower
     // region would be all band and no interior.
     const int fineCells = 2 * o.band_layers + 2;
