@@ -18,7 +18,7 @@ for r in uni-0.05 uni-0.04 uni-0.03 uni-0.02 ovl-0.04+0.02-small ovl-0.04+0.02-l
     expect "$d/full.txt" ". $r: "
 done
 expect "$d/full.txt" "10 runs to 1 s, one at a time"
-expect "$d/full.txt" "--set 'overlap.around=[P1, H2]' --set overlap.margin=3"
+expect "$d/full.txt" "--set 'overlap.around=[P1, H2]' --set overlap.margin=6"
 expect "$d/full.txt" "--dx 0.02 --end-time 1 --np"
 "$script" --quick --dry-run --bin "$bin" >"$d/quick.txt" 2>&1 || bad "quick --dry-run exits $?"
 expect "$d/quick.txt" "4 runs to 0.6 s"
