@@ -146,8 +146,8 @@ struct Overlap {
   /// Probe names the region is built around instead of a given `region`: their bounding box
   /// (a height probe's whole column up to the highest water) grown by `margin` coarse spacings
   /// and clipped to the tank (scene/SceneLoader.cpp, regionAround). 6 coarse spacings: around
-  /// P1 and H2 of the Kleefsman tank 3 gave the coarse run's P1 peak, 6 the uniform fine run's
-  /// within 2 % (docs/performance.md, "The region around the probes").
+  /// P1 and H2 of the Kleefsman tank the H2 error reaches its plateau there (3 gives the coarse
+  /// run's; docs/performance.md, "The region around the probes").
   std::vector<std::string> around;
   double margin = 6.0;
   int band_layers = 3;  ///< depth of the imaginary cells along the truncated faces, in cells
