@@ -14,7 +14,8 @@ expect() {  # expect FILE STRING: FILE contains STRING
 
 # 1. the plans
 "$script" --dry-run --bin "$bin" >"$d/full.txt" 2>&1 || bad "full --dry-run exits $?: $(tail -3 "$d/full.txt")"
-for r in uni-0.05 uni-0.04 uni-0.03 uni-0.02 ovl-0.04+0.02-small ovl-0.04+0.02-large ovl-0.04+0.02-around vof-0.04 vof-0.03 vof-0.02; do
+for r in uni-0.05 uni-0.04 uni-0.03 uni-0.02 ovl-0.04+0.02-small ovl-0.04+0.02-large ovl-0.04+0.02-around \
+    vof-0.04 vof-0.03 vof-0.02; do
     expect "$d/full.txt" ". $r: "
 done
 expect "$d/full.txt" "10 runs to 1 s, one at a time"
