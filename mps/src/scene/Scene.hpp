@@ -129,6 +129,9 @@ struct Numerics {
   /// The artificial viscosity also between fluid and wall particles (a wall friction). Measured
   /// (docs/validation.md): with it the P1 peak and still water are closer, without it H4 is.
   bool artificial_viscosity_at_walls = true;
+  /// With artificial_viscosity_at_walls, its wall terms damp only the velocity along the
+  /// wall's normal: a free-slip wall for the artificial term (viscosity/WallSlip.hpp).
+  bool artificial_viscosity_wall_slip = false;
   /// The artificial viscosity's operator: "laplacian" (7), or "residual", among fluid
   /// particles the Laplacian of what a fitted linear velocity field leaves, which does not drag
   /// a surge front (viscosity/ResidualViscosity.hpp); artificial_viscosity_at_walls adds the
@@ -140,6 +143,13 @@ struct Numerics {
 struct Overlap {
   double spacing = 0;
   Box region;
+  /// Probe names the region is built around instead of a given `region`: their bounding box
+  /// (a height probe's whole column up to the highest water) grown by `margin` coarse spacings
+  /// and clipped to the tank (scene/SceneLoader.cpp, regionAround). 6 coarse spacings: around
+  /// P1 and H2 of the Kleefsman tank the H2 error reaches its plateau there (3 gives the coarse
+  /// run's; docs/performance.md, "The region around the probes").
+  std::vector<std::string> around;
+  double margin = 6.0;
   int band_layers = 3;  ///< depth of the imaginary cells along the truncated faces, in cells
   double chi0 = 0.5;    ///< a cell is covered by coarse fluid when chi = V_cover/V_cell > chi0
   /// Gradient in imaginary cells: "difference", eq. (17), p_j - p_cell; or "conservative", the
