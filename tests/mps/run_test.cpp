@@ -128,7 +128,9 @@ TEST(Cli, CheckExplainsEveryKeyAndSchemaDescribesThem) {
   ASSERT_EQ(run("schema", dir / "schema.json"), 0);
   const auto j = nlohmann::json::parse(slurp(dir / "schema.json"));
   EXPECT_EQ(j["required"], nlohmann::json({"name", "geometry", "fluid", "resolution", "time"}));
-  EXPECT_EQ(j["properties"]["overlap"]["required"], nlohmann::json({"spacing", "region"}));
+  EXPECT_EQ(j["properties"]["overlap"]["required"], nlohmann::json({"spacing"}));
+  EXPECT_EQ(j["properties"]["overlap"]["allOf"][0]["anyOf"],  // region, or around
+            nlohmann::json::parse(R"([{"required": ["region"]}, {"required": ["around"]}])"));
   EXPECT_EQ(j["properties"]["numerics"]["properties"]["gamma"]["default"], 0.01);
   EXPECT_EQ(j["properties"]["numerics"]["properties"]["gradient"]["enum"],
             nlohmann::json({"minimum", "conservative", "difference"}));

@@ -54,5 +54,9 @@ fault("probe named time", lambda d: d["probes"]["pressure"].update(time=[0.8, 0.
 fault("probe of two numbers", lambda d: d["probes"]["pressure"].update(P1=[0.8, 0.4]))
 fault("empty fluid", lambda d: d.update(fluid=[]))
 fault("box without max", lambda d: d["fluid"][0].pop("max"))
+around = copy.deepcopy(base)
+around["overlap"].pop("region")
+around["overlap"]["around"] = ["P1", "H2"]
+check("overlap around probes instead of a region", around, True)
 print(f"{failed} failed")
 sys.exit(1 if failed else 0)

@@ -22,6 +22,7 @@ std::vector<const SceneKey*> children(const std::string& path) {
 
 std::string defaultText(const SceneKey& k) {
   if (k.required) return "required";
+  if (!k.either.empty()) return "required, or " + k.either;
   if (k.isSection()) return "";
   return sceneKeyValue(k, defaultScene()).dump();
 }
@@ -59,12 +60,15 @@ Json keySchema(const SceneKey& k);
 
 /// The object schema of the keys below `path`; `base` may already hold properties (a box's).
 Json objectSchema(const std::string& path, Json base = {{"type", "object"}}) {
-  auto req = Json::array();
+  auto req = Json::array(), either = Json::array();
   for (const auto* c : children(path)) {
     base["properties"][c->name()] = keySchema(*c);
     if (c->required) req.push_back(c->name());
+    if (!c->either.empty())
+      either.push_back({{"anyOf", {{{"required", {c->name()}}}, {{"required", {c->either}}}}}});
   }
   if (!req.empty()) base["required"] = req;
+  if (!either.empty()) base["allOf"] = either;
   base["additionalProperties"] = false;
   return base;
 }
@@ -122,7 +126,7 @@ Json keySchema(const SceneKey& k) {
   std::string d = k.meaning;
   if (!k.units.empty()) d += " [" + k.units + "]";
   j["description"] = d;
-  if (!k.required && !k.isSection()) j["default"] = sceneKeyValue(k, defaultScene());
+  if (!k.required && k.either.empty() && !k.isSection()) j["default"] = sceneKeyValue(k, defaultScene());
   return j;
 }
 
@@ -186,7 +190,7 @@ std::string explainScene(const Scene& s) {
     }
     const Json v = sceneKeyValue(k, s);
     std::string meaning = k.meaning;
-    if (!k.required) {
+    if (!k.required && k.either.empty()) {
       const Json d = sceneKeyValue(k, defaultScene());
       if (v != d) meaning += " (default " + d.dump() + ")";
     }

@@ -162,7 +162,8 @@ std::vector<SceneKey> makeTable() {
 
       {"overlap", kOverlap, any(), "", "a finer region (section 3 of the paper); absent: uniform"},
       {"overlap.spacing", SCENE_FIELD(overlap->spacing), positive(), "m", "fine particle spacing", true},
-      {"overlap.region", SCENE_FIELD(overlap->region), any(), "m", "the fine region (or overlap.around)"},
+      {"overlap.region", SCENE_FIELD(overlap->region), any(), "m", "the fine region (or overlap.around)", false,
+       "around"},
       {"overlap.around", SCENE_FIELD(overlap->around), any(), "",
        "probe names: the region is their bounding box (a height probe's column up to the highest water) "
        "grown by margin, clipped to the tank; instead of region"},
