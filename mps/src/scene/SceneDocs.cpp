@@ -64,8 +64,7 @@ Json objectSchema(const std::string& path, Json base = {{"type", "object"}}) {
   for (const auto* c : children(path)) {
     base["properties"][c->name()] = keySchema(*c);
     if (c->required) req.push_back(c->name());
-    if (!c->either.empty())
-      either.push_back({{"anyOf", {{{"required", {c->name()}}}, {{"required", {c->either}}}}}});
+    if (!c->either.empty()) either.push_back({{"anyOf", {{{"required", {c->name()}}}, {{"required", {c->either}}}}}});
   }
   if (!req.empty()) base["required"] = req;
   if (!either.empty()) base["allOf"] = either;
