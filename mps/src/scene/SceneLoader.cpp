@@ -172,14 +172,15 @@ bool insideAnyObstacle(const Scene& s, const Vec3& p) {
   return std::any_of(s.obstacles.begin(), s.obstacles.end(), [&](const Box& b) { return b.containsOpen(p); });
 }
 
-/// overlap.around: the bounding box of the named probes (a height probe is its column, from
-/// the tank's floor to the highest initial water, which is as high as the water it measures can
-/// stand), grown by margin coarse spacings and clipped to the tank.
+/// "[x, y, z] to [x, y, z]", for messages.
 std::string fmtBox(const Box& b) {
   auto v = [](const Vec3& p) { return "[" + fmt(p.x()) + ", " + fmt(p.y()) + ", " + fmt(p.z()) + "]"; };
   return v(b.min) + " to " + v(b.max);
 }
 
+/// overlap.around: the bounding box of the named probes (a height probe is its column, from
+/// the tank's floor to the highest initial water, which is as high as the water it measures can
+/// stand), grown by margin coarse spacings and clipped to the tank.
 Box regionAround(const SceneReader& r, const YAML::Node& on, const Scene& s) {
   const auto& o = *s.overlap;
   const auto& list = on["around"];
