@@ -11,6 +11,7 @@
 #include "regularisation/DynamicStabilisation.hpp"
 #include "regularisation/ParticleShifting.hpp"
 #include "support/lattice.hpp"
+#include "viscosity/ApproachViscosity.hpp"
 #include "viscosity/ResidualViscosity.hpp"
 #include "viscosity/WallSlip.hpp"
 #include "wall/WallGuard.hpp"
@@ -330,4 +331,55 @@ TEST(WallSlipViscosity, BrakesNothingAlongTheWallAndDampsMotionIntoIt) {
   EXPECT_NEAR(resNoslip.x(), nu * noslip().x(), 1e-9 * std::abs(nu * noslip().x()));
   EXPECT_NEAR(resSlip.x(), 0.0, 1e-9 * std::abs(resNoslip.x()));
   EXPECT_NEAR(resSlip.z(), resNoslip.z(), 1e-9 * std::abs(resNoslip.z()));
+}
+
+// The approach form: a shear flow and a uniform expansion on a full neighbourhood feel nothing,
+// a front stretching toward its tip (one-sided) nothing, where the Laplacian drags it; a
+// particle driven into its neighbours is slowed (less than by the Laplacian along the kick),
+// its neighbours take the opposite momentum; over a floor, sliding along it and leaving it are
+// free, moving into it is damped.
+TEST(ApproachViscosity, DampsClosingPairsAndLeavesShearAndExpansionAlone) {
+  Lattice lat(kL0, 3, kRe);
+  const Vec3 o = lat.parts.pos[lat.centre];
+  const double nu = 1e-3;
+  const ApproachViscosity visc(nu, true);
+  auto field = [&](auto f) {
+    for (std::size_t i = 0; i < lat.parts.size(); ++i) lat.parts.vel[i] = f(lat.parts.pos[i] - o);
+  };
+  field([](const Vec3& d) { return Vec3(50.0 * d.z(), 0.0, 0.0); });  // shear
+  EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
+  field([](const Vec3& d) { return Vec3(30.0 * d); });  // expansion
+  EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
+  // the tip of a stretching front: the end of a half lattice, u growing toward it
+  Lattice half(kL0, 3, kRe, 0);
+  for (std::size_t i = 0; i < half.parts.size(); ++i)
+    half.parts.vel[i] = Vec3(0.0, 0.0, 3.0 + 40.0 * (half.parts.pos[i] - half.parts.pos[half.centre]).z());
+  EXPECT_GT((nu * ops::laplacian(half.parts.pos, half.parts.vel, half.nl, half.c, half.centre)).norm(), 1.0);
+  EXPECT_LT(visc.accel(half.parts, half.nl, half.c, half.centre).norm(), 1e-9);
+
+  field([](const Vec3&) { return Vec3::Zero(); });
+  const Vec3 kick(0.5, -0.2, 0.3);
+  lat.parts.vel[lat.centre] = kick;
+  const Vec3 damp = visc.accel(lat.parts, lat.nl, lat.c, lat.centre);
+  const Vec3 lapKick = nu * ops::laplacian(lat.parts.pos, lat.parts.vel, lat.nl, lat.c, lat.centre);
+  EXPECT_LT(damp.dot(kick), 0.0);
+  EXPECT_GT(-damp.dot(kick), 0.1 * -lapKick.dot(kick));
+  EXPECT_LT(-damp.dot(kick), -lapKick.dot(kick));
+  Vec3 others = Vec3::Zero();
+  for (auto j : lat.nl.of(lat.centre)) others += visc.accel(lat.parts, lat.nl, lat.c, j);
+  EXPECT_NEAR((others + damp).norm(), 0.0, 1e-9 * damp.norm());
+
+  for (std::size_t i = 0; i < lat.parts.size(); ++i)
+    if (lat.parts.pos[i].z() < -0.5 * kL0) lat.parts.kind[i] = Kind::Wall;
+  auto move = [&](const Vec3& u) {
+    for (std::size_t i = 0; i < lat.parts.size(); ++i)
+      lat.parts.vel[i] = lat.parts.kind[i] == Kind::Fluid ? u : Vec3::Zero();
+  };
+  move(Vec3(1.0, 0.0, 0.0));
+  EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
+  move(Vec3(0.0, 0.0, 0.5));
+  EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
+  move(Vec3(0.0, 0.0, -0.5));
+  EXPECT_GT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).z(), 0.01);
+  EXPECT_EQ(ApproachViscosity(nu, false).accel(lat.parts, lat.nl, lat.c, lat.centre), Vec3::Zero());
 }

@@ -129,9 +129,9 @@ std::pair<double, double> Level::explicitStep(double dt) {
   // Artificial viscosity on the scale of the particles, nu_a = alpha l0 sqrt(|g| l0), with the
   // walls or among fluid particles only.
   const double nuA = num_.artificial_viscosity * c_.l0 * std::sqrt(phys_.gravity.norm() * c_.l0);
-  const bool residual = m_.viscosity != nullptr;
+  const bool ownForm = m_.viscosity != nullptr;  // not the Laplacian: the form has its wall terms
   const bool slip = num_.artificial_viscosity_at_walls && num_.artificial_viscosity_wall_slip;
-  const bool atWalls = num_.artificial_viscosity_at_walls && !residual && !slip;
+  const bool atWalls = num_.artificial_viscosity_at_walls && !ownForm && !slip;
   const double nu = phys_.viscosity + (atWalls ? nuA : 0.0);
   const bool viscous = (nu > 0 || nuA > 0) && nl_.start.size() == n + 1;
   const long nf = long(fluidIdx_.size());
@@ -142,11 +142,11 @@ std::pair<double, double> Level::explicitStep(double dt) {
     Vec3 a = phys_.gravity;
     if (viscous) {
       Vec3 av = nu * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
-      if (residual)
+      if (ownForm)
         av += m_.viscosity->accel(parts_, nl_, c_, i);
       else if (nuA > 0 && !atWalls)
         av += nuA * ops::laplacianAmongFluid(parts_, parts_.vel, nl_, c_, i);
-      if (slip && nuA > 0 && !residual) av += nuA * viscosity::wallSlipTerm(parts_, nl_, c_, i);
+      if (slip && nuA > 0 && !ownForm) av += nuA * viscosity::wallSlipTerm(parts_, nl_, c_, i);
       a += av;
       work += (parts_.vel[i] + 0.5 * dt * a).dot(dt * av);
     }

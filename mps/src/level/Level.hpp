@@ -12,7 +12,7 @@
 #include "regularisation/Regulariser.hpp"
 #include "scene/Scene.hpp"
 #include "surface/SurfaceDetector.hpp"
-#include "viscosity/ResidualViscosity.hpp"
+#include "viscosity/ArtificialViscosity.hpp"
 #include "wall/WallPressure.hpp"
 
 namespace overmps {
@@ -60,8 +60,8 @@ class Level {
     std::unique_ptr<PressureGradient> gradient;
     std::vector<std::unique_ptr<Regulariser>> regularisers;
     std::unique_ptr<WallPressure> wall;
-    /// The artificial viscosity when its form is "residual"; null: the Laplacian (7).
-    std::unique_ptr<ResidualViscosity> viscosity;
+    /// The artificial viscosity when its form is not the Laplacian (7); null: the Laplacian.
+    std::unique_ptr<ArtificialViscosity> viscosity;
   };
   Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics, const Box& bounds,
         Methods methods);

@@ -19,17 +19,17 @@ struct HeightProbe {
 
 // The modes a scene names by a word. The words, in the order of the enumerators, are in the
 // key table (scene/SceneKeys.cpp), which reads and prints them.
-enum class Gradient { Minimum, Conservative, Difference };  ///< numerics.gradient
-enum class Source { Mixed, HighOrder, HighOrderEcs };       ///< numerics.source
-enum class Shifting { None, Fickian, Optimised };           ///< numerics.shifting
-enum class WallModel { Ppe, Pushing, Neumann };             ///< numerics.wall_pressure
-enum class FreeSurface { Dirichlet, SpacePotential };       ///< numerics.free_surface
-enum class ViscosityForm { Laplacian, Residual };           ///< numerics.artificial_viscosity_form
-enum class BandGradient { Difference, Conservative };       ///< overlap.gradient
-enum class VirtualNeighbour { Cell, Centroid };             ///< overlap.virtual_neighbour
-enum class Band { Buffer, Paper };                          ///< overlap.band
-enum class OverlapExchange { Flux, Cells };                 ///< overlap.exchange
-enum class VtkPrecision { Float32, Float64 };               ///< output.vtk_precision
+enum class Gradient { Minimum, Conservative, Difference };   ///< numerics.gradient
+enum class Source { Mixed, HighOrder, HighOrderEcs };        ///< numerics.source
+enum class Shifting { None, Fickian, Optimised };            ///< numerics.shifting
+enum class WallModel { Ppe, Pushing, Neumann };              ///< numerics.wall_pressure
+enum class FreeSurface { Dirichlet, SpacePotential };        ///< numerics.free_surface
+enum class ViscosityForm { Laplacian, Residual, Approach };  ///< numerics.artificial_viscosity_form
+enum class BandGradient { Difference, Conservative };        ///< overlap.gradient
+enum class VirtualNeighbour { Cell, Centroid };              ///< overlap.virtual_neighbour
+enum class Band { Buffer, Paper };                           ///< overlap.band
+enum class OverlapExchange { Flux, Cells };                  ///< overlap.exchange
+enum class VtkPrecision { Float32, Float64 };                ///< output.vtk_precision
 
 /// Bits of output.vtk_fields, the point arrays of a .vtu frame (bit i: the table's i-th word).
 enum VtkField : unsigned {
@@ -134,8 +134,9 @@ struct Numerics {
   bool artificial_viscosity_wall_slip = false;
   /// The artificial viscosity's operator: "laplacian" (7), or "residual", among fluid
   /// particles the Laplacian of what a fitted linear velocity field leaves, which does not drag
-  /// a surge front (viscosity/ResidualViscosity.hpp); artificial_viscosity_at_walls adds the
-  /// Laplacian's wall terms to either.
+  /// a surge front (viscosity/ResidualViscosity.hpp), or "approach", between approaching pairs
+  /// only (viscosity/ApproachViscosity.hpp); artificial_viscosity_at_walls adds the Laplacian's
+  /// wall terms to the first two, the approach form's own to the third.
   ViscosityForm artificial_viscosity_form = ViscosityForm::Laplacian;
 };
 

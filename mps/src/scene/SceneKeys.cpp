@@ -154,9 +154,10 @@ std::vector<SceneKey> makeTable() {
        "the artificial viscosity also between fluid and wall particles (a wall friction)"},
       {"numerics.artificial_viscosity_wall_slip", SCENE_FIELD(numerics.artificial_viscosity_wall_slip), any(), "",
        "its wall terms damp only the velocity along the wall's normal (free slip, Adami et al. 2012)"},
-      {"numerics.artificial_viscosity_form", SCENE_CHOICE(numerics.artificial_viscosity_form, "laplacian", "residual"),
-       any(), "",
-       "the artificial viscosity's operator: the Laplacian; the Laplacian of the residual of a linear fit of u"},
+      {"numerics.artificial_viscosity_form",
+       SCENE_CHOICE(numerics.artificial_viscosity_form, "laplacian", "residual", "approach"), any(), "",
+       "the artificial viscosity's operator: the Laplacian; the Laplacian of the residual of a linear fit of u; "
+       "approaching pairs only, along their line (Monaghan 1992)"},
       {"numerics.free_surface", SCENE_CHOICE(numerics.free_surface, "dirichlet", "space_potential"), any(), "",
        "p = 0 on flagged surface particles; every particle in the PPE, a virtual p = 0 neighbour for missing weight"},
 

@@ -71,7 +71,7 @@ struct SceneKey {
   bool required = false;  ///< when the section that holds it is given
   /// A sibling key that may stand in for this one: one of the two is required (the loader
   /// checks it; the schema says anyOf).
-  std::string either;
+  std::string either{};
 
   std::string name() const { return path.substr(path.rfind('.') + 1); }
   std::string parent() const { return path.rfind('.') == std::string::npos ? "" : path.substr(0, path.rfind('.')); }

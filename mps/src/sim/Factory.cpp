@@ -6,6 +6,8 @@
 #include "pressure/LaplacianPpe.hpp"
 #include "regularisation/Regulariser.hpp"
 #include "surface/AsymmetrySurfaceDetector.hpp"
+#include "viscosity/ApproachViscosity.hpp"
+#include "viscosity/ResidualViscosity.hpp"
 
 namespace overmps {
 
@@ -30,10 +32,12 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
                                                   m.wall->inGradient(), scene.density * scene.gravity,
                                                   n.free_surface == FreeSurface::SpacePotential);
   m.regularisers = makeRegularisers(scene);
-  if (n.artificial_viscosity_form == ViscosityForm::Residual && n.artificial_viscosity > 0)
-    m.viscosity = std::make_unique<ResidualViscosity>(
-        n.artificial_viscosity * spacing * std::sqrt(scene.gravity.norm() * spacing), n.artificial_viscosity_at_walls,
-        n.artificial_viscosity_wall_slip);
+  const double nuA = n.artificial_viscosity * spacing * std::sqrt(scene.gravity.norm() * spacing);
+  if (n.artificial_viscosity_form == ViscosityForm::Residual && nuA > 0)
+    m.viscosity =
+        std::make_unique<ResidualViscosity>(nuA, n.artificial_viscosity_at_walls, n.artificial_viscosity_wall_slip);
+  if (n.artificial_viscosity_form == ViscosityForm::Approach && nuA > 0)
+    m.viscosity = std::make_unique<ApproachViscosity>(nuA, n.artificial_viscosity_at_walls);
   return std::make_unique<Level>(generateParticles(g), spacing,
                                  Level::Physics{scene.density, scene.viscosity, scene.gravity}, n,
                                  levelBounds(scene, spacing), std::move(m));

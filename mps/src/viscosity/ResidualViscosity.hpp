@@ -1,8 +1,6 @@
 #pragma once
 // An artificial viscosity that leaves a linear velocity field alone (numerics.artificial_viscosity_form).
-#include "level/Particles.hpp"
-#include "neighbors/NeighborList.hpp"
-#include "operators/LevelConstants.hpp"
+#include "viscosity/ArtificialViscosity.hpp"
 
 namespace overmps {
 
@@ -20,10 +18,10 @@ namespace overmps {
 /// neighbours add their terms of (7), nu_a 2d / (n0 lambda) w_ij (u_j - u_i): the wall friction
 /// of the Laplacian form, kept apart from the fluid's drag on itself; with `slip` only their
 /// part along the wall's normal (viscosity/WallSlip.hpp).
-class ResidualViscosity {
+class ResidualViscosity final : public ArtificialViscosity {
  public:
   ResidualViscosity(double nu, bool walls, bool slip = false) : nu_(nu), walls_(walls), slip_(slip) {}
-  Vec3 accel(const Particles& parts, const NeighborList& nl, const LevelConstants& c, std::size_t i) const;
+  Vec3 accel(const Particles& parts, const NeighborList& nl, const LevelConstants& c, std::size_t i) const override;
 
  private:
   double nu_;
