@@ -4,3 +4,7 @@ add_test(NAME tools.drivers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drivers_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(tools.drivers PROPERTIES LABELS tools SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2
                      ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
+# tools/run-figures pair on made-up runs with known differences (a second).
+add_test(NAME tools.run_figures_pair
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_figures_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(tools.run_figures_pair PROPERTIES LABELS tools TIMEOUT 60)
