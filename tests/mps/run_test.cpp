@@ -245,6 +245,38 @@ TEST(Physics, BandPressureShiftLinesTheFineFloorUpWithRhoGH) {
   EXPECT_NEAR(meanOfLast(readProbes(dir / "probes.csv"), "floor", 0.1), rgh, 0.015 * rgh);
 }
 
+// A region over the whole tank has no face inside it: nothing of the coarse level reaches the
+// fine one, which must then be the uniform fine run, step for step (its sub-step equals the
+// uniform run's step here, both at the cap max_dt l_f / l_c). runup-wall.yaml widened to four
+// coarse spacings at 0.04 m, with a probe on the floor and a gauge in the collapsing column:
+// every row of probes.csv equal to the bit (measured to 0.2 s: 401 of 401 rows).
+TEST(Physics, OverlapOverTheWholeTankIsTheUniformFineRun) {
+  const std::string wide =
+      "--end-time 0.1 --set output.vtk_interval=0 --set geometry.tank.max=[1.61,0.16,0.8]"
+      " --set 'fluid=[{min: [0, 0, 0], max: [0.6, 0.16, 0.3]}]' --set probes.pressure.floor=[0.3,0.08,0.03]"
+      " --set probes.height.column=[0.5,0.08]";
+  const auto ovl = runCase("runup-whole-overlap", "runup-wall.yaml",
+                           wide +
+                               " --set resolution.spacing=0.04 --set overlap.spacing=0.02"
+                               " --set 'overlap.region={min: [0, 0, 0], max: [1.61, 0.16, 0.8]}'");
+  const auto uni = runCase("runup-whole-uniform", "runup-wall.yaml",
+                           wide + " --set resolution.spacing=0.02 --set time.max_dt=2.5e-4");
+  ASSERT_FALSE(ovl.empty());
+  ASSERT_FALSE(uni.empty());
+  const auto a = readProbes(ovl / "probes.csv"), b = readProbes(uni / "probes.csv");
+  std::size_t k = 0, matched = 0;
+  for (std::size_t r = 0; r < a.at("time").size(); ++r) {
+    const double t = a.at("time")[r];
+    while (k + 1 < b.at("time").size() && b.at("time")[k] < t - 1e-9) ++k;
+    ASSERT_NEAR(b.at("time")[k], t, 1e-9) << "no uniform row at t = " << t;
+    for (const char* p : {"floor", "column", "PW1", "HW"}) EXPECT_EQ(a.at(p)[r], b.at(p)[k]) << p << " at t = " << t;
+    ++matched;
+  }
+  EXPECT_GT(matched, 100u);
+  EXPECT_GT(a.at("floor").back(), 1000.0);  // the probes read water, not zeros
+  EXPECT_GT(a.at("column").back(), 0.1);
+}
+
 // The dam break through the region (issue 5): fine particles are born on the inflow side;
 // counts and the volume drift are logged and bounded. (Under issue 12's defaults no fine water
 // leaves the region by 0.6 s, so no removal is asked for: the removals counted before were
