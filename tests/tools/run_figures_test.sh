@@ -27,9 +27,11 @@ def write(name, scale, shift, dh, wall, history):
                         'history': history}
     json.dump(j, open(os.path.join(d, 'run.json'), 'w'))
 write('ref', 1.0, 0.0, 0.0, 100.0, None)
-write('run', 1.1, 0.005, 0.01, 25.0, [[0.01, 50, 50, 0, 0.4], [0.02, 300, 300, 0, -0.03], [0.03, 400, 410, 10, 0.01]])
+write('run', 1.1, 0.005, 0.01, 25.0,
+      [[0.01, 50, 50, 0, 0.4], [0.02, 300, 300, 0, -0.03], [0.03, 400, 410, 10, 0.01]])
 PY
-"$src/tools/run-figures" pair "$tmp/ref" "$tmp/run" >"$tmp/out.md" 2>&1 || { bad "run-figures pair: exit $?"; cat "$tmp/out.md"; }
+"$src/tools/run-figures" pair "$tmp/ref" "$tmp/run" >"$tmp/out.md" 2>&1 ||
+    { bad "run-figures pair: exit $?"; cat "$tmp/out.md"; }
 line=$(grep -F '| run | ' "$tmp/out.md" | grep -v 'peak' || true)
 check() { grep -F -- "$2" <<<"$line" >/dev/null && ok "$1" || bad "$1: '$2' not in: $line"; }
 check "the 1 ms peak 10 % over the reference's" "(+10.0%)"

@@ -11,8 +11,7 @@ class ArtificialViscosity {
  public:
   virtual ~ArtificialViscosity() = default;
   /// The acceleration of fluid particle i, wall terms included where the form has them.
-  virtual Vec3 accel(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
-                     std::size_t i) const = 0;
+  virtual Vec3 accel(const Particles& parts, const NeighborList& nl, const LevelConstants& c, std::size_t i) const = 0;
 };
 
 }  // namespace overmps
