@@ -155,7 +155,7 @@ TEST(PaperBand, VirtualNeighbourAtTheCentroidMakesTheLaplacianExactForALinearPre
 // truncated face: overlap-overturn.yaml (coarse 0.05 m, fine 0.025 m, region [0, 1] x [0, 0.2]
 // x [0, 0.7], the front through x = 1.0 from about 0.5 s on) to 0.7 s, single thread (20 s of
 // CPU). With overlap.exchange: flux the fine water born through each face equals the coarse
-// water that crossed it to within 2 % of what went through (measured: 0 of 944 fine particles);
+// water that crossed it to within 2 % of what went through (measured: 0.4 of 945 fine particles);
 // births in every empty covered inflow cell (exchange: cells, the method before) do not follow
 // the coarse flux (measured: 52 of 944 too many under the numerics defaults, 17 % too few under
 // the plain method at 0.6 s), which the same measure sees.
@@ -164,41 +164,58 @@ struct FaceBalance {
   double throughput = 0;  // coarse water through the face, in and out, in fine particles
   double imbalance = 0;   // (l_c/l_f)^3 (coarse in - out) - (fine in - out)
 };
-std::vector<FaceBalance> runThroughFront(const std::string& exchange, double& drift) {
+struct FrontRun {
+  std::vector<FaceBalance> faces;
+  double drift = 0;  // the fine-volume drift at the end
+  double worst = 0;  // its largest magnitude after any coarse step once 200 fine particles exist
+};
+FrontRun runThroughFront(const std::string& exchange, const std::string& crossing = "cube") {
   const std::string scene = std::string(OVERMPS_CASES) + "/../../tests/stress/scenes/overlap-overturn.yaml";
-  Simulation sim(loadScene(scene, {"overlap.exchange=" + exchange, "output.vtk_interval=0"}));
+  Simulation sim(
+      loadScene(scene, {"overlap.exchange=" + exchange, "overlap.crossing=" + crossing, "output.vtk_interval=0"}));
+  FrontRun run;
   // A dry region costs nothing: until the front comes (after 0.4 s) the fine level is not stepped.
   const double explicitBefore = sim.overlap()->fine().times().explicit_s;
   while (sim.time() < 0.3 - 1e-9)
     if (!sim.step(sim.nextDt())) ADD_FAILURE() << "step failed at " << sim.time();
   EXPECT_EQ(sim.overlap()->fine().particles().count(Kind::Fluid), 0u);
   EXPECT_EQ(sim.overlap()->fine().times().explicit_s, explicitBefore);
-  while (sim.time() < 0.7 - 1e-9)
+  while (sim.time() < 0.7 - 1e-9) {
     if (!sim.step(sim.nextDt())) ADD_FAILURE() << "step failed at " << sim.time();
+    if (sim.overlap()->fine().particles().count(Kind::Fluid) >= 200)
+      run.worst = std::max(run.worst, std::abs(sim.overlap()->volumeDrift()));
+  }
   EXPECT_GT(sim.overlap()->fine().times().explicit_s, explicitBefore);
   const auto& ex = sim.overlap()->exchange();
-  const double ratio = 8.0;  // (0.05 / 0.025)^3
-  std::vector<FaceBalance> faces;
+  const double ratio = 8.0;                           // (0.05 / 0.025)^3
   for (std::size_t s = 0; s + 1 < ex.sides(); ++s) {  // the last side: the tank walls
     const auto& t = ex.total()[s];
-    faces.push_back({ratio * double(t.coarse_in + t.coarse_out),
-                     ratio * double(t.coarse_in - t.coarse_out) - double(t.fine_in - t.fine_out)});
+    run.faces.push_back(
+        {ratio * (t.coarse_in + t.coarse_out), ratio * (t.coarse_in - t.coarse_out) - double(t.fine_in - t.fine_out)});
   }
-  EXPECT_EQ(ex.unattributed(), 0);  // every coarse particle that came or went crossed a side
-  drift = sim.overlap()->volumeDrift();
-  return faces;
+  EXPECT_NEAR(ex.unattributed(), 0.0, 1e-9);  // every coarse particle that came or went crossed a side
+  run.drift = sim.overlap()->volumeDrift();
+  return run;
 }
 }  // namespace
 
 TEST(Exchange, BirthsAndRemovalsBalanceTheCoarseFluxThroughEachFace) {
-  double drift = 0;
-  const auto faces = runThroughFront("flux", drift);
-  ASSERT_EQ(faces.size(), 2u);                // x = 1.0 and z = 0.7
-  EXPECT_GT(faces[0].throughput, 8.0 * 100);  // the front came through x = 1.0 (measured 118 coarse)
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    EXPECT_LE(std::abs(faces[f].imbalance), 0.02 * faces[f].throughput + 1.0) << "face " << f;
-  EXPECT_LT(std::abs(drift), 0.05);  // the rest: coarse particles in the walls (measured 0.3 %)
+  const auto flux = runThroughFront("flux");
+  ASSERT_EQ(flux.faces.size(), 2u);                // x = 1.0 and z = 0.7
+  EXPECT_GT(flux.faces[0].throughput, 8.0 * 100);  // the front came through x = 1.0 (measured 118 coarse)
+  for (std::size_t f = 0; f < flux.faces.size(); ++f)
+    EXPECT_LE(std::abs(flux.faces[f].imbalance), 0.02 * flux.faces[f].throughput + 1.0) << "face " << f;
+  EXPECT_LT(std::abs(flux.drift), 0.05);  // the rest: coarse particles in the walls (measured 0.3 %)
 
-  const auto before = runThroughFront("cells", drift);
-  EXPECT_GT(std::abs(before[0].imbalance), 0.02 * before[0].throughput + 1.0);  // the measure sees it
+  // overlap.crossing: a coarse front comes in lattice sheets. Booked by centres, a whole sheet
+  // is owed in one coarse step and the fine level lags it by the sub-steps its own sheets take
+  // to clear the inflow cells; booked by cubes (the default) the water is owed as it crosses,
+  // and the drift stays small after every coarse step, not only at the output times
+  // (measured: largest 0.23 % by cubes, 5.0 % by centres).
+  EXPECT_LT(flux.worst, 0.02) << "measured " << flux.worst;
+  const auto centre = runThroughFront("flux", "centre");
+  EXPECT_GT(centre.worst, 2 * flux.worst) << "measured " << centre.worst;
+
+  const auto before = runThroughFront("cells");
+  EXPECT_GT(std::abs(before.faces[0].imbalance), 0.02 * before.faces[0].throughput + 1.0);  // the measure sees it
 }

@@ -18,20 +18,21 @@ Exchange::Exchange(const Scene& scene, const ImaginaryCells& cells, const Level&
       total_(owed_.size()),
       interval_(owed_.size()),
       inflow_(cells.size(), 0.0),
-      coarse_in_region_(coarseInRegion()) {}
-
-std::size_t Exchange::coarseInRegion() const {
-  const auto& p = coarse_.particles();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) n += p.kind[i] == Kind::Fluid && cells_.inside(p.pos[i]);
-  return n;
-}
+      coarse_in_region_(cells.coarseInRegion()) {}
 
 void Exchange::book(int side, long FaceFlux::*what, double owed_change) {
   const auto s = std::size_t(side < 0 ? int(owed_.size()) - 1 : side);
   ++(total_[s].*what);
   ++(interval_[s].*what);
   owed_[s] += owed_change;
+}
+
+void Exchange::bookCoarse(int side, double parts) {
+  const auto s = std::size_t(side < 0 ? int(owed_.size()) - 1 : side);
+  auto what = parts > 0 ? &FaceFlux::coarse_in : &FaceFlux::coarse_out;
+  total_[s].*what += std::abs(parts);
+  interval_[s].*what += std::abs(parts);
+  owed_[s] += ratio_ * parts;
 }
 
 std::vector<FaceFlux> Exchange::takeInterval() {
@@ -42,18 +43,29 @@ std::vector<FaceFlux> Exchange::takeInterval() {
 
 void Exchange::countCoarse(double dt) {
   const auto& p = coarse_.particles();
-  long net = 0;
-  std::uint64_t now = 0;
+  const double lc = coarse_.spacing();
+  const bool cube = cells_.cubeCrossing();
+  double net = 0, now = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
-    const bool in = cells_.inside(p.pos[i]);
     const Vec3 before = p.pos[i] - dt * p.vel[i];
+    if (cube) {
+      int faceBefore = 0, faceNow = 0;
+      const double was = cells_.insideFraction(before, lc, &faceBefore);
+      const double is = cells_.insideFraction(p.pos[i], lc, &faceNow);
+      now += is;
+      if (is == was) continue;
+      bookCoarse(is > was ? faceBefore : faceNow, is - was);  // the face the cube is cut by
+      net += is - was;
+      continue;
+    }
+    const bool in = cells_.inside(p.pos[i]);
     const bool wasIn = cells_.inside(before);
     now += in;
-    if (in && !wasIn) book(cells_.sideBeyond(before), &FaceFlux::coarse_in, ratio_), ++net;
-    if (!in && wasIn) book(cells_.sideBeyond(p.pos[i]), &FaceFlux::coarse_out, -ratio_), --net;
+    if (in && !wasIn) bookCoarse(cells_.sideBeyond(before), 1.0), net += 1;
+    if (!in && wasIn) bookCoarse(cells_.sideBeyond(p.pos[i]), -1.0), net -= 1;
   }
-  unattributed_ += (long(now) - long(coarse_in_region_)) - net;
+  unattributed_ += (now - coarse_in_region_) - net;
   coarse_in_region_ = now;
 }
 

@@ -12,8 +12,8 @@ class CheckpointReader;
 
 /// Particles of each level that crossed one side of the region, in and out.
 struct FaceFlux {
-  long coarse_in = 0, coarse_out = 0;  ///< coarse fluid particles
-  long fine_in = 0, fine_out = 0;      ///< fine fluid particles born, removed
+  double coarse_in = 0, coarse_out = 0;  ///< coarse fluid particles (parts of them: overlap.crossing cube)
+  long fine_in = 0, fine_out = 0;        ///< fine fluid particles born, removed
 };
 
 /// Births and removals of fine fluid particles at the region's faces (section 3.1-3.2), and
@@ -40,6 +40,11 @@ struct FaceFlux {
 /// particles owed. (The method before, births in every empty covered inflow cell, bore 22 %
 /// too many through the inflow face of the dam break and removed the fine particles pushed
 /// into a wall: docs/validation.md, "Overlapping MPS".)
+/// overlap.crossing: cube books a coarse particle's water as its cube (edge l_c) crosses F
+/// instead of all at once when its centre does: each coarse step adds (l_c/l_f)^3 times the
+/// change of ImaginaryCells::insideFraction(x, l_c) to the books of the face that cuts the cube
+/// (a particle takes l_c / |u| to cross, the time the fine level takes to let two of its sheets
+/// in), and the volume drift counts the coarse water the same way.
 /// overlap.exchange: cells, that method: every eligible covered inflow cell gets a particle,
 /// the fine particles outside the region's box are removed.
 class Exchange {
@@ -63,15 +68,15 @@ class Exchange {
   const std::vector<double>& owed() const { return owed_; }
   /// Coarse particles that entered or left the region unseen by the crossing test (a change
   /// of the count in the region that no crossing explains): 0 when the books are whole.
-  long unattributed() const { return unattributed_; }
+  double unattributed() const { return unattributed_; }
 
   /// The books and the inflow accumulators.
   void save(CheckpointWriter& w) const;
   void load(CheckpointReader& r);
 
  private:
-  std::size_t coarseInRegion() const;
   void book(int side, long FaceFlux::*what, double owed_change);
+  void bookCoarse(int side, double parts);  // parts > 0 came in, < 0 went out
   const ImaginaryCells& cells_;
   const Level& coarse_;
   double clearance_;
@@ -79,9 +84,9 @@ class Exchange {
   double ratio_;  // (l_c / l_f)^3
   std::vector<double> owed_;
   std::vector<FaceFlux> total_, interval_;
-  std::vector<double> inflow_;  // a_k per imaginary cell
-  std::uint64_t coarse_in_region_ = 0;
-  long unattributed_ = 0;
+  std::vector<double> inflow_;   // a_k per imaginary cell
+  double coarse_in_region_ = 0;  // coarse particles in the region, by overlap.crossing
+  double unattributed_ = 0;
 };
 
 }  // namespace overmps

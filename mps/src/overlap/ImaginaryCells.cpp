@@ -1,5 +1,6 @@
 #include "overlap/ImaginaryCells.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,7 +19,8 @@ ImaginaryCells::ImaginaryCells(const Scene& scene, const Level& coarse)
       depth_(scene.overlap->band_layers * scene.overlap->spacing),
       origin_(scene.tank.min),
       rho_g_(scene.density * scene.gravity),
-      hydrostatic_sampling_(scene.overlap->hydrostatic_sampling) {
+      hydrostatic_sampling_(scene.overlap->hydrostatic_sampling),
+      cube_crossing_(scene.overlap->crossing == OverlapCrossing::Cube) {
   const double eps = 1e-9;
   shell_.min.array() -= scene.numerics.wall_layers * l_f_;
   shell_.max.array() += scene.numerics.wall_layers * l_f_;
@@ -146,13 +148,29 @@ double ImaginaryCells::coarsePressureAt(const Vec3& x) const {
   return sw > 0 ? swp / sw : 0.0;
 }
 
-double ImaginaryCells::coarseVolumeInRegion() const {
-  const auto& p = coarse_.particles();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == Kind::Fluid && inside(p.pos[i])) ++n;
-  return double(n) * std::pow(coarse_.spacing(), 3);
+double ImaginaryCells::insideFraction(const Vec3& x, double edge, int* face) const {
+  double f = 1, least = 1;
+  int cut = int(faces_.size());
+  for (std::size_t k = 0; k < faces_.size(); ++k) {
+    const auto& F = faces_[k];
+    const double part = std::clamp(0.5 - F.side * (x[F.axis] - F.at) / edge, 0.0, 1.0);
+    f *= part;
+    if (part < least) least = part, cut = int(k);
+  }
+  if (face) *face = cut;
+  return f;
 }
+
+double ImaginaryCells::coarseInRegion() const {
+  const auto& p = coarse_.particles();
+  const double lc = coarse_.spacing();
+  double n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid) n += cube_crossing_ ? insideFraction(p.pos[i], lc) : double(inside(p.pos[i]));
+  return n;
+}
+
+double ImaginaryCells::coarseVolumeInRegion() const { return coarseInRegion() * std::pow(coarse_.spacing(), 3); }
 
 void ImaginaryCells::save(CheckpointWriter& w) const {
   w.tag("OVLP");

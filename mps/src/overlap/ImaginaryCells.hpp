@@ -83,8 +83,16 @@ class ImaginaryCells {
   double hydrostatic(double p_sample, const Vec3& d) const {
     return hydrostatic_sampling_ && p_sample > 0 ? rho_g_.dot(d) : 0.0;
   }
-  /// Coarse water volume in the region: coarse fluid particles inside() times l_c^3.
+  /// The part of the cube of edge `edge` centred at x on the region's side of every
+  /// truncated face, prod_F clamp(1/2 - s_F (x_F - a_F) / edge, 0, 1); *face (if given): the
+  /// face that cuts it most, faces().size() when the cube is wholly inside.
+  double insideFraction(const Vec3& x, double edge, int* face = nullptr) const;
+  /// Coarse water in the region, in coarse particles: by overlap.crossing, those inside()
+  /// (centre) or the sum of their insideFraction(x, l_c) (cube).
+  double coarseInRegion() const;
+  /// coarseInRegion() times l_c^3.
   double coarseVolumeInRegion() const;
+  bool cubeCrossing() const { return cube_crossing_; }
 
   /// eqs. (12)-(15): sum over coarse fluid particles of the overlap of their cubes (edge
   /// l_c) with the cell of centre c and edge l_f, over the cell volume.
@@ -113,6 +121,7 @@ class ImaginaryCells {
   double theta_ = 1.0;
   Vec3 rho_g_;
   bool hydrostatic_sampling_;
+  bool cube_crossing_;
 };
 
 }  // namespace overmps

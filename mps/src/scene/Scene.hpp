@@ -29,6 +29,7 @@ enum class BandGradient { Difference, Conservative };        ///< overlap.gradie
 enum class VirtualNeighbour { Cell, Centroid };              ///< overlap.virtual_neighbour
 enum class Band { Buffer, Paper };                           ///< overlap.band
 enum class OverlapExchange { Flux, Cells };                  ///< overlap.exchange
+enum class OverlapCrossing { Centre, Cube };                 ///< overlap.crossing
 enum class VtkPrecision { Float32, Float64 };                ///< output.vtk_precision
 
 /// Bits of output.vtk_fields, the point arrays of a .vtu frame (bit i: the table's i-th word).
@@ -181,6 +182,12 @@ struct Overlap {
   /// every fine particle outside the box: the method before, whose fine water grew by 17 % while
   /// the flow came in; docs/validation.md, "Overlapping MPS").
   OverlapExchange exchange = OverlapExchange::Flux;
+  /// When a coarse particle's water goes on the books of a face (and into the volume drift):
+  /// "centre" (all of it when its centre crosses) or "cube" (as its cube of edge l_c crosses,
+  /// in proportion; overlap/Exchange.hpp). A coarse front comes in lattice sheets; counted by
+  /// centres, a sheet is owed at once and the fine level lags it by the time its own sheets
+  /// take to clear the inflow cells (docs/validation.md, "The fine water's books").
+  OverlapCrossing crossing = OverlapCrossing::Cube;
   /// Time-step cap of the fine level; 0: time.max_dt scaled by spacing / resolution.spacing
   /// (the stable step of a level shrinks with its spacing: README, "Still water").
   double max_dt = 0;

@@ -186,6 +186,8 @@ std::vector<SceneKey> makeTable() {
        "covered band particles take the coarse pressure (Dirichlet) and velocity; are solved by (16)-(18)"},
       {"overlap.exchange", SCENE_CHOICE(overlap->exchange, "flux", "cells"), any(), "",
        "births and removals balance the coarse flux through each face; a birth in every empty covered inflow cell"},
+      {"overlap.crossing", SCENE_CHOICE(overlap->crossing, "centre", "cube"), any(), "",
+       "a coarse particle's water is booked when its centre crosses a face; as its cube crosses it"},
       {"overlap.max_dt", SCENE_FIELD(overlap->max_dt), nonNegative(), "s",
        "the fine level's step cap; 0: time.max_dt scaled by the spacing ratio"},
       {"overlap.band_pressure_shift", SCENE_FIELD(overlap->band_pressure_shift), closed(-1, 1), "m",
