@@ -48,7 +48,7 @@ class ImaginaryCells {
   /// x lies on the region's side of every truncated face: the region with its sides on the
   /// tank's walls left open, so that a particle pushed into a wall there is still the region's
   /// water (as it is in a uniform run). The books of the water (Exchange, the volume drift)
-  /// count by this.
+  /// count by this, or by insideFraction() (overlap.crossing).
   bool inside(const Vec3& x) const;
   /// x lies beyond the fine level's wall layers (wall_layers l_f out of the tank): a fine
   /// particle there went through a wall.
