@@ -275,8 +275,8 @@ TEST(SceneKeys, ModesAreWordsOfTheTable) {
   }
   // numerics.gradient, .source, .shifting, .wall_pressure, .free_surface,
   // .artificial_viscosity_form, output.vtk_precision, overlap.gradient, .virtual_neighbour,
-  // .band, .exchange
-  EXPECT_EQ(modes, 11);
+  // .band, .exchange, .crossing
+  EXPECT_EQ(modes, 12);
   EXPECT_EQ(loadSceneFromString(kGood, "g.yaml", {"numerics.gradient=conservative"}).numerics.gradient,
             Gradient::Conservative);
 }
