@@ -2,7 +2,8 @@
 # tools/run-figures pair on two made-up runs whose differences are known: the run's pressure
 # pulse is the reference's 10 % higher and 5 ms later, its height 0.01 m above the reference's
 # 0.2 m everywhere (5 % of the largest height), its fine-volume drift 3 % once 200 fine
-# particles exist (the 40 % row before that is left out), its wall time 0.25 of the reference's.
+# particles exist (the 40 % row before that is left out), its wall time 0.25 of the reference's;
+# a third probe, Q, stays dry in the reference and reads 50 Pa in the run.
 # Usage: run_figures_test.sh SOURCE_DIR
 set -uo pipefail
 src=${1:?usage: run_figures_test.sh SOURCE_DIR}
@@ -11,24 +12,24 @@ scratch overmps-run-figures
 python3 - "$tmp" <<'PY'
 import json, os, sys
 tmp = sys.argv[1]
-def write(name, scale, shift, dh, wall, history):
+def write(name, scale, shift, dh, wall, history, q=0.0):
     d = os.path.join(tmp, name)
     os.makedirs(d)
     with open(os.path.join(d, 'probes.csv'), 'w') as f:
-        f.write('time,P,H\n')
+        f.write('time,P,H,Q\n')
         for k in range(0, 10001):
             t = k * 1e-5
             x = t - 0.05 - shift  # a triangle 0.4 ms at the base, peak 10 kPa at 0.05 s
             p = scale * 1e4 * max(0.0, 1 - abs(x) / 2e-4)
-            f.write(f'{t:.5f},{p:.6f},{0.2 + dh:.6f}\n')
-    j = {'wall_time_s': wall, 'scene': {'probes': {'pressure': {'P': [0, 0, 0]}, 'height': {'H': [0, 0]}}}}
+            f.write(f'{t:.5f},{p:.6f},{0.2 + dh:.6f},{q:.1f}\n')
+    j = {'wall_time_s': wall, 'scene': {'probes': {'pressure': {'P': [0, 0, 0], 'Q': [0, 0, 0]}, 'height': {'H': [0, 0]}}}}
     if history:
         j['overlap'] = {'history_columns': ['time', 'fine_fluid', 'births', 'removals', 'volume_drift'],
                         'history': history}
     json.dump(j, open(os.path.join(d, 'run.json'), 'w'))
 write('ref', 1.0, 0.0, 0.0, 100.0, None)
 write('run', 1.1, 0.005, 0.01, 25.0,
-      [[0.01, 50, 50, 0, 0.4], [0.02, 300, 300, 0, -0.03], [0.03, 400, 410, 10, 0.01]])
+      [[0.01, 50, 50, 0, 0.4], [0.02, 300, 300, 0, -0.03], [0.03, 400, 410, 10, 0.01]], q=50.0)
 PY
 "$src/tools/run-figures" pair "$tmp/ref" "$tmp/run" >"$tmp/out.md" 2>&1 ||
     { bad "run-figures pair: exit $?"; cat "$tmp/out.md"; }
@@ -39,4 +40,5 @@ check "the onset 5 ms after the reference's" "(+5.0 ms)"
 check "the height 5 % of the largest height off" "| 5.00% |"
 check "the drift counted from 200 fine particles" "| 3.0% |"
 check "the wall time against the reference's" "(0.25)"
+check "a probe dry in the reference has no ratio" "50 (reference dry)"
 exit $fail
