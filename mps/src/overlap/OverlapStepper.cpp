@@ -55,8 +55,9 @@ OverlapStepper::Advanced OverlapStepper::advance(double dt) {
   return a;
 }
 
-double OverlapStepper::volumeDrift() const {
-  const double vc = cells_.coarseVolumeInRegion();
+double OverlapStepper::volumeDrift() const { return driftAgainst(cells_.coarseVolumeInRegion()); }
+
+double OverlapStepper::driftAgainst(double vc) const {
   const double vf = double(fine_->particles().count(Kind::Fluid)) * std::pow(cells_.spacing(), 3);
   return vc > 0 ? (vf - vc) / vc : 0.0;
 }
@@ -64,9 +65,11 @@ double OverlapStepper::volumeDrift() const {
 void OverlapStepper::record(double time, double initial_volume) {
   const auto nf = fine_->particles().count(Kind::Fluid);
   stats_.fluid_max = std::max(stats_.fluid_max, nf);
-  const double drift = volumeDrift();
+  // One pass over the coarse particles per step (record runs after every coarse step).
+  const double vc = cells_.coarseVolumeInRegion();
+  const double drift = driftAgainst(vc);
   // While only a trickle has entered the region the ratio means little.
-  if (cells_.coarseVolumeInRegion() > 0.05 * initial_volume)
+  if (vc > 0.05 * initial_volume)
     stats_.drift_max = std::max(stats_.drift_max, std::abs(drift));
   if (stats_.history.empty() || time >= stats_.history.back()[0] + 0.01 - 1e-12) {
     stats_.history.push_back({time, double(nf), double(stats_.births), double(stats_.removals), drift});

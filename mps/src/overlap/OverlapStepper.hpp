@@ -66,6 +66,8 @@ class OverlapStepper {
   void load(CheckpointReader& r);
 
  private:
+  /// volumeDrift() against a coarse volume already summed.
+  double driftAgainst(double coarse_volume) const;
   const Level& coarse_;
   std::unique_ptr<Level> fine_;
   ImaginaryCells cells_;
