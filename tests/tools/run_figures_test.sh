@@ -22,7 +22,8 @@ def write(name, scale, shift, dh, wall, history, q=0.0):
             x = t - 0.05 - shift  # a triangle 0.4 ms at the base, peak 10 kPa at 0.05 s
             p = scale * 1e4 * max(0.0, 1 - abs(x) / 2e-4)
             f.write(f'{t:.5f},{p:.6f},{0.2 + dh:.6f},{q:.1f}\n')
-    j = {'wall_time_s': wall, 'scene': {'probes': {'pressure': {'P': [0, 0, 0], 'Q': [0, 0, 0]}, 'height': {'H': [0, 0]}}}}
+    probes = {'pressure': {'P': [0, 0, 0], 'Q': [0, 0, 0]}, 'height': {'H': [0, 0]}}
+    j = {'wall_time_s': wall, 'scene': {'probes': probes}}
     if history:
         j['overlap'] = {'history_columns': ['time', 'fine_fluid', 'births', 'removals', 'volume_drift'],
                         'history': history}

@@ -66,11 +66,10 @@ void OverlapStepper::record(double time, double initial_volume) {
   const auto nf = fine_->particles().count(Kind::Fluid);
   stats_.fluid_max = std::max(stats_.fluid_max, nf);
   // One pass over the coarse particles per step (record runs after every coarse step).
-  const double vc = cells_.coarseVolumeInRegion();
-  const double drift = driftAgainst(vc);
+  const double coarse_volume = cells_.coarseVolumeInRegion();
+  const double drift = driftAgainst(coarse_volume);
   // While only a trickle has entered the region the ratio means little.
-  if (vc > 0.05 * initial_volume)
-    stats_.drift_max = std::max(stats_.drift_max, std::abs(drift));
+  if (coarse_volume > 0.05 * initial_volume) stats_.drift_max = std::max(stats_.drift_max, std::abs(drift));
   if (stats_.history.empty() || time >= stats_.history.back()[0] + 0.01 - 1e-12) {
     stats_.history.push_back({time, double(nf), double(stats_.births), double(stats_.removals), drift});
     const double vc = std::pow(coarse_.spacing(), 3), vf = std::pow(cells_.spacing(), 3);
