@@ -1,5 +1,5 @@
-# Still water 0.4 m deep in a 0.6 x 0.3 x 0.6 m tank: the pressure at the floor probe should
-# stay at rho g h = 3920 Pa and the water at rest.
+# Still water 0.4 m deep in a 0.6 x 0.3 x 0.6 m tank: the pressure at the floor probe (z = 0.05 m)
+# should stay at rho g (0.4 - 0.05) = 3430 Pa and the water at rest.
 name: hydrostatic
 physics: {density: 1000.0, viscosity: 1.01e-6, gravity: [0.0, 0.0, -9.8]}
 geometry:

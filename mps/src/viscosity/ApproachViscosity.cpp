@@ -1,5 +1,7 @@
 #include "viscosity/ApproachViscosity.hpp"
 
+#include "viscosity/WallSlip.hpp"
+
 namespace overmps {
 
 Vec3 ApproachViscosity::accel(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
@@ -7,17 +9,12 @@ Vec3 ApproachViscosity::accel(const Particles& parts, const NeighborList& nl, co
   const auto& x = parts.pos;
   const auto& u = parts.vel;
   const auto row = nl.of(i);
-  // the wall's normal at i: from its wall neighbours to i (viscosity/WallSlip.hpp)
-  Vec3 normal = Vec3::Zero();
-  if (walls_)
-    for (auto j : row)
-      if (parts.kind[j] != Kind::Fluid) normal += c.w_lap((x[j] - x[i]).norm()) * (x[i] - x[j]);
-  const double nlen = normal.norm();
-  if (nlen > 0) normal /= nlen;
+  const Vec3 normal = walls_ ? viscosity::wallNormal(parts, nl, c, i) : Vec3::Zero();
+  const bool atWall = normal.squaredNorm() > 0;
   Vec3 s = Vec3::Zero();
   for (auto j : row) {
     const bool fluid = parts.kind[j] == Kind::Fluid;
-    if (!fluid && nlen <= 0) continue;
+    if (!fluid && !atWall) continue;
     const Vec3 r = x[j] - x[i];
     const double len = r.norm();
     if (len <= 0) continue;

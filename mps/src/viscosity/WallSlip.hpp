@@ -18,19 +18,24 @@ namespace overmps::viscosity {
 /// narrow slab between side walls feels over its whole depth. Keeping the normal part only is
 /// the free-slip wall of Adami, Hu & Adams 2012 (the wall's velocity taken equal to the fluid's
 /// tangential one) applied to the artificial term; the physical viscosity keeps its no-slip wall.
+/// n_i above, the unit direction from i's wall and dummy neighbours to i; zero when i has none.
+inline Vec3 wallNormal(const Particles& parts, const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+  const auto& x = parts.pos;
+  Vec3 normal = Vec3::Zero();
+  for (auto j : nl.of(i))
+    if (parts.kind[j] != Kind::Fluid) normal += c.w_lap((x[j] - x[i]).norm()) * (x[i] - x[j]);
+  const double len = normal.norm();
+  return len > 0 ? Vec3(normal / len) : Vec3::Zero();
+}
+
 inline Vec3 wallSlipTerm(const Particles& parts, const NeighborList& nl, const LevelConstants& c, std::size_t i) {
+  const Vec3 normal = wallNormal(parts, nl, c, i);
+  if (normal.squaredNorm() <= 0) return Vec3::Zero();
   const auto& x = parts.pos;
   const auto& u = parts.vel;
-  Vec3 normal = Vec3::Zero(), sum = Vec3::Zero();
-  for (auto j : nl.of(i)) {
-    if (parts.kind[j] == Kind::Fluid) continue;
-    const double w = c.w_lap((x[j] - x[i]).norm());
-    normal += w * (x[i] - x[j]);
-    sum += w * (u[j] - u[i]);
-  }
-  const double len = normal.norm();
-  if (len <= 0) return Vec3::Zero();
-  normal /= len;
+  Vec3 sum = Vec3::Zero();
+  for (auto j : nl.of(i))
+    if (parts.kind[j] != Kind::Fluid) sum += c.w_lap((x[j] - x[i]).norm()) * (u[j] - u[i]);
   return 2.0 * LevelConstants::d / (c.n0_lap * c.lambda) * sum.dot(normal) * normal;
 }
 
