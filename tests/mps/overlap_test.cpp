@@ -219,3 +219,33 @@ TEST(Exchange, BirthsAndRemovalsBalanceTheCoarseFluxThroughEachFace) {
   const auto before = runThroughFront("cells");
   EXPECT_GT(std::abs(before.faces[0].imbalance), 0.02 * before.faces[0].throughput + 1.0);  // the measure sees it
 }
+
+// The region overlap.around builds around P1 and H2 (probe positions 6 coarse spacings out, off
+// the fine lattice) has, on each truncated face, a layer of inflow cells at the face and a band
+// band_layers cells deep: built at the raw box, the x = 1.232 face had its nearest cells 1.1 l_f
+// in, so no inflow cell, two layers of band, and the film that came through bore nothing (the
+// fine water 27 % short at 0.391 s; docs/validation.md, "The fine water's books").
+TEST(ImaginaryCells, EveryFaceOfABuiltRegionHasItsInflowLayerAndFullBand) {
+  const std::string scene = std::string(OVERMPS_CASES) + "/kleefsman-uni-coarse.yaml";
+  Simulation sim(loadScene(
+      scene, {"overlap.spacing=0.02", "overlap.around=[P1, H2]", "overlap.margin=6", "output.vtk_interval=0"}));
+  const auto& cells = sim.overlap()->cells();
+  ASSERT_EQ(cells.faces().size(), 5u);  // x and y, min and max, and the top; the floor is the tank's
+  for (std::size_t f = 0; f < cells.faces().size(); ++f) {
+    const auto& face = cells.faces()[f];
+    SCOPED_TRACE("face " + std::to_string(f));
+    std::size_t outer = 0;
+    std::vector<long> layers;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (std::size_t(cells.face(k)) != f) continue;
+      outer += cells.outer(k);
+      const double depth = std::abs(cells.centre(k)[face.axis] - face.at) / cells.spacing();
+      EXPECT_NEAR(depth - std::floor(depth), 0.5, 1e-9) << "a cell centre not half a cell off the face";
+      layers.push_back(long(depth));
+    }
+    EXPECT_GT(outer, 100u);
+    std::sort(layers.begin(), layers.end());
+    layers.erase(std::unique(layers.begin(), layers.end()), layers.end());
+    EXPECT_EQ(layers.size(), 3u);  // overlap.band_layers' default
+  }
+}

@@ -142,6 +142,30 @@ TEST(SceneLoader, OverlapAroundBuildsTheRegionAroundTheProbes) {
   EXPECT_DOUBLE_EQ(wide.overlap->region.min.y(), 0.0);
 }
 
+// A region face between two planes of the fine lattice leaves a slab of no imaginary cell and a
+// face with no inflow cell: the built region and a given one grow outward to the lattice
+// (origin tank.min); a face already on a plane, or on the tank, is kept as written.
+TEST(SceneLoader, OverlapRegionGrowsToTheFineLattice) {
+  const auto built = loadSceneFromString(std::string(kGood) + "overlap: {spacing: 0.03, around: [P1, H1], margin: 2}\n",
+                                         "around.yaml");
+  const Box& r = built.overlap->region;
+  EXPECT_NEAR(r.min.x(), 0.09, 1e-12);  // H1's 0.2 - 0.1, down to 3 x 0.03
+  EXPECT_NEAR(r.max.x(), 0.72, 1e-12);  // P1's 0.6 + 0.1, up to 24 x 0.03
+  EXPECT_NEAR(r.min.y(), 0.09, 1e-12);
+  EXPECT_NEAR(r.max.y(), 0.36, 1e-12);
+  EXPECT_NEAR(r.max.z(), 0.42, 1e-12);  // the water's 0.3 + 0.1, up to 14 x 0.03
+  EXPECT_EQ(r.min.z(), 0.0);
+  const auto given = loadSceneFromString(
+      std::string(kGood) + "overlap: {spacing: 0.03, region: {min: [0.1, 0.0, 0.0], max: [0.81, 0.5, 0.6]}}\n",
+      "region.yaml");
+  const Box& g = given.overlap->region;
+  EXPECT_NEAR(g.min.x(), 0.09, 1e-12);
+  EXPECT_NEAR(g.max.x(), 0.81, 1e-12);
+  EXPECT_EQ(g.max.x(), 0.81);  // on a plane (27 x 0.03): as written, to the bit
+  EXPECT_EQ(g.max.y(), 0.5);   // the tank's wall, not on the lattice: kept
+  EXPECT_EQ(g.max.z(), 0.6);
+}
+
 TEST(SceneLoader, OverlapAroundNamesAProbeOrTheLineAndKeyAreGiven) {
   const std::string base = std::string(kGood) + "overlap:\n  spacing: 0.025\n";
   auto bad = [&](const std::string& tail) {

@@ -163,11 +163,11 @@ std::vector<SceneKey> makeTable() {
 
       {"overlap", kOverlap, any(), "", "a finer region (section 3 of the paper); absent: uniform"},
       {"overlap.spacing", SCENE_FIELD(overlap->spacing), positive(), "m", "fine particle spacing", true},
-      {"overlap.region", SCENE_FIELD(overlap->region), any(), "m", "the fine region (or overlap.around)", false,
-       "around"},
+      {"overlap.region", SCENE_FIELD(overlap->region), any(), "m",
+       "the fine region (or overlap.around), grown outward to the fine lattice", false, "around"},
       {"overlap.around", SCENE_FIELD(overlap->around), any(), "",
        "probe names: the region is their bounding box (a height probe's column up to the highest water) "
-       "grown by margin, clipped to the tank; instead of region"},
+       "grown by margin and to the fine lattice, clipped to the tank; instead of region"},
       {"overlap.margin", SCENE_FIELD(overlap->margin), nonNegative(), "coarse spacings",
        "how far the region built by overlap.around reaches past its probes"},
       {"overlap.band_layers", SCENE_FIELD(overlap->band_layers), closed(1, 10), "cells",

@@ -178,6 +178,24 @@ std::string fmtBox(const Box& b) {
   return v(b.min) + " to " + v(b.max);
 }
 
+/// The region grown outward to the fine lattice (origin tank.min, edge overlap.spacing), then
+/// clipped to the tank: the imaginary cells are the lattice's cells, and a face between two
+/// lattice planes would leave a slab along it with no cell and its face without inflow cells
+/// (overlap/ImaginaryCells.cpp: a face at 1.232 m, cells to 1.22 m, bore nothing). A coordinate
+/// already on a plane is kept as written.
+Box onFineLattice(const Box& b, const Scene& s) {
+  const double l = s.overlap->spacing, eps = 1e-9;
+  Box g = b;
+  for (int a = 0; a < 3; ++a) {
+    const double o = s.tank.min[a], lo = (b.min[a] - o) / l, hi = (b.max[a] - o) / l;
+    if (std::abs(lo - std::round(lo)) > eps) g.min[a] = o + std::floor(lo) * l;
+    if (std::abs(hi - std::round(hi)) > eps) g.max[a] = o + std::ceil(hi) * l;
+  }
+  g.min = g.min.cwiseMax(s.tank.min);
+  g.max = g.max.cwiseMin(s.tank.max);
+  return g;
+}
+
 /// overlap.around: the bounding box of the named probes (a height probe is its column, from
 /// the tank's floor to the highest initial water, which is as high as the water it measures can
 /// stand), grown by margin coarse spacings and clipped to the tank.
@@ -216,7 +234,7 @@ Box regionAround(const SceneReader& r, const YAML::Node& on, const Scene& s) {
   const Vec3 grow = Vec3::Constant(o.margin * s.spacing);
   b.min = (b.min - grow).cwiseMax(s.tank.min);
   b.max = (b.max + grow).cwiseMin(s.tank.max);
-  return b;
+  return onFineLattice(b, s);
 }
 
 /// Refuses a scene whose particles would not fit: the estimate (scene/Footprint.hpp) against
@@ -304,6 +322,8 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
         r.fail(on["around"], "overlap.around",
                "give overlap.region or overlap.around, not both (around builds " + fmtBox(built) + ")");
       s.overlap->region = built;
+    } else if (t.contains(s.overlap->region.min) && t.contains(s.overlap->region.max)) {
+      s.overlap->region = onFineLattice(s.overlap->region, s);
     }
     const auto& o = *s.overlap;
     const YAML::Node rn = on[around ? "around" : "region"];
