@@ -12,10 +12,10 @@
 
 namespace fs = std::filesystem;
 
-// Bound on the fine-volume drift of the overlapping dam break (run.json overlap.volume_drift.max_abs),
-// set from the measurement in the README (section "Overlapping MPS").
-constexpr double OVERLAP_DRIFT_BOUND =
-    0.15;  // measured 0.075 (paper band), 0.072 (buffer band): kleefsman-opt to 0.6 s
+// Bound on the fine-volume drift of the overlapping dam break (run.json overlap.volume_drift.max_abs,
+// after every coarse step while the fine level holds 200 particles): issue 13's 2 %. Measured
+// 0.22 % (kleefsman-opt to 0.6 s, 2026-12-21).
+constexpr double OVERLAP_DRIFT_BOUND = 0.02;
 
 namespace {
 using support::slurp;

@@ -257,22 +257,16 @@ TEST(Overlap, StillWaterFineLevelStaysBounded) {
 }
 
 // overlap-overturn.yaml to 0.65 s: the overturn slab with a fine region (0.025 m) at the far
-// wall; the front enters the region through its truncated face from 0.42 s on. (From 0.684 s
-// coarse particles go through the floor, as in the uniform run above: the coarse level is the
-// same.) Measured: 1 084 births, 18 removals, at most 1 066 fine fluid particles (a full
-// region holds 8 960); the fine volume lags the coarse water in the region by up to 45 % while
-// the front comes in (12 % to 1.5 s with numerics.collision_distance = 0.75); largest speed
-// 4.66 m/s; fine probes at most 1.8 kPa (band, x = 0.96 m) and 0.6 kPa (far wall). 15 s of CPU.
-// Defaults (2026-12-17): the front enters later and the water piles up at the far wall: 608
-// births by 0.6 s, 2 266 by 1 s, no removal by 2 s (none leaves the region), fine volume within
-// 2.7 % of the coarse water at 0.6 s and 10.9 % at most to 1 s.
+// wall; the front enters the region through its truncated face from 0.42 s on. Measured under
+// the defaults (2026-12-21): 765 births, no removal, the fine volume within 0.23 % of the coarse
+// water in the region after every coarse step while the fine level holds 200 particles.
 TEST(Overlap, DamBreakThroughTheRegionStaysBounded) {
   const auto r = runScene("overlap-overturn", kScenes + "/overlap-overturn.yaml", "--end-time 0.65");
   expectCleanRun(r, 0.65, kSane);
   ASSERT_EQ(r.rc, 0);
   const auto& o = r.info["overlap"];
   EXPECT_GT(o["births"].get<long>(), 500);
-  EXPECT_LT(o["volume_drift"]["max_abs"].get<double>(), 0.2);
+  EXPECT_LT(o["volume_drift"]["max_abs"].get<double>(), 0.02);  // issue 13's 2 %; measured 0.23 %
   expectFineLevelBounded(r, 1.0 * 0.2 * 0.7, 0.025, 1.0e5, {"band", "wall_low"});
   EXPECT_LT(r.info["max_speed"].get<double>(), 10.0);
 }

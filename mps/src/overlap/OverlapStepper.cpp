@@ -62,14 +62,16 @@ double OverlapStepper::driftAgainst(double vc) const {
   return vc > 0 ? (vf - vc) / vc : 0.0;
 }
 
-void OverlapStepper::record(double time, double initial_volume) {
+void OverlapStepper::record(double time) {
   const auto nf = fine_->particles().count(Kind::Fluid);
   stats_.fluid_max = std::max(stats_.fluid_max, nf);
   // One pass over the coarse particles per step (record runs after every coarse step).
   const double coarse_volume = cells_.coarseVolumeInRegion();
   const double drift = driftAgainst(coarse_volume);
-  // While only a trickle has entered the region the ratio means little.
-  if (coarse_volume > 0.05 * initial_volume) stats_.drift_max = std::max(stats_.drift_max, std::abs(drift));
+  // While only a trickle has entered the region the ratio means little: counted while the fine
+  // level holds kDriftCountFrom particles, as issue 13's target and tools/run-figures count it
+  // (a threshold on the tank's water would never count in a small region).
+  if (nf >= kDriftCountFrom) stats_.drift_max = std::max(stats_.drift_max, std::abs(drift));
   if (stats_.history.empty() || time >= stats_.history.back()[0] + 0.01 - 1e-12) {
     stats_.history.push_back({time, double(nf), double(stats_.births), double(stats_.removals), drift});
     const double vc = std::pow(coarse_.spacing(), 3), vf = std::pow(cells_.spacing(), 3);

@@ -14,12 +14,17 @@ namespace overmps {
 class CheckpointWriter;
 class CheckpointReader;
 
+/// Fine fluid particles from which the volume drift counts toward OverlapStats::drift_max.
+inline constexpr std::size_t kDriftCountFrom = 200;
+
 /// The fine level's figures over a run (run.json "overlap").
 struct OverlapStats {
   long substeps = 0;
   long births = 0, removals = 0;
   std::size_t fluid_initial = 0, fluid_max = 0;
-  double drift_max = 0;                        ///< max |V_fine - V_coarse,region| / V_coarse,region
+  /// max |V_fine - V_coarse,region| / V_coarse,region after a coarse step, over the steps at
+  /// which the fine level holds at least kDriftCountFrom fluid particles
+  double drift_max = 0;
   std::vector<std::array<double, 5>> history;  ///< t, fine fluid, births, removals, drift
   /// Per history row and side of the region (Exchange): t, side, the coarse water in and out
   /// and the fine water born and removed since the last row (m3), what the fine level owes
@@ -51,8 +56,8 @@ class OverlapStepper {
   /// sub-step births, after it removals.
   Advanced advance(double dt);
   /// After a step that held: the fine fluid count, the drift and the history row (every
-  /// 0.01 s). The largest drift is taken once the region holds 5 % of initial_volume.
-  void record(double time, double initial_volume);
+  /// 0.01 s). The largest drift is taken while the fine level holds kDriftCountFrom particles.
+  void record(double time);
 
   const Level& fine() const { return *fine_; }
   const ImaginaryCells& cells() const { return cells_; }

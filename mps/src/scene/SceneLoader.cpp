@@ -182,7 +182,7 @@ std::string fmtBox(const Box& b) {
 /// clipped to the tank: the imaginary cells are the lattice's cells, and a face between two
 /// lattice planes would leave a slab along it with no cell and its face without inflow cells
 /// (overlap/ImaginaryCells.cpp: a face at 1.232 m, cells to 1.22 m, bore nothing). A coordinate
-/// already on a plane is kept as written.
+/// already on a plane is kept as written. The checks of validate() read the region as given.
 Box onFineLattice(const Box& b, const Scene& s) {
   const double l = s.overlap->spacing, eps = 1e-9;
   Box g = b;
@@ -234,7 +234,7 @@ Box regionAround(const SceneReader& r, const YAML::Node& on, const Scene& s) {
   const Vec3 grow = Vec3::Constant(o.margin * s.spacing);
   b.min = (b.min - grow).cwiseMax(s.tank.min);
   b.max = (b.max + grow).cwiseMin(s.tank.max);
-  return onFineLattice(b, s);
+  return b;
 }
 
 /// Refuses a scene whose particles would not fit: the estimate (scene/Footprint.hpp) against
@@ -316,14 +316,12 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
     const bool around = !s.overlap->around.empty() || (on["around"].IsDefined() && !region);
     if (!region && !around) r.fail(on, "overlap", "needs a region: overlap.region, or overlap.around with probe names");
     if (around) {
-      const Box built = regionAround(r, on, s);
+      const Box built = regionAround(r, on, s), used = onFineLattice(built, s);
       const Box& given = s.overlap->region;
-      if (region && (built.min != given.min || built.max != given.max))
+      if (region && (used.min != given.min || used.max != given.max))
         r.fail(on["around"], "overlap.around",
-               "give overlap.region or overlap.around, not both (around builds " + fmtBox(built) + ")");
+               "give overlap.region or overlap.around, not both (around builds " + fmtBox(used) + ")");
       s.overlap->region = built;
-    } else if (t.contains(s.overlap->region.min) && t.contains(s.overlap->region.max)) {
-      s.overlap->region = onFineLattice(s.overlap->region, s);
     }
     const auto& o = *s.overlap;
     const YAML::Node rn = on[around ? "around" : "region"];
@@ -345,6 +343,8 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
                "region is smaller than 2 band_layers + 2 = " + std::to_string(fineCells) + " fine spacings across (" +
                    fmt(w) + " m along " + axis + ")" + built);
     }
+    // Checked as given (or built), used as grown to the lattice.
+    s.overlap->region = onFineLattice(o.region, s);
   }
   checkFits(r, root, s);
 }

@@ -124,7 +124,7 @@ bool Simulation::step(double dt) {
   if (scene_.diagnostics_interval > 0 && time_ >= stats_.next_diagnostics - 1e-9 * scene_.max_dt) recordDiagnostics();
   stats_.particle_steps += fineSteps;
   stats_.particle_steps += double(coarse_->particles().size());
-  if (overlap_) overlap_->record(time_, initial_volume_);
+  if (overlap_) overlap_->record(time_);
   return true;
 }
 
