@@ -178,6 +178,24 @@ std::string fmtBox(const Box& b) {
   return v(b.min) + " to " + v(b.max);
 }
 
+/// The region grown outward to the fine lattice (origin tank.min, edge overlap.spacing), then
+/// clipped to the tank: the imaginary cells are the lattice's cells, and a face between two
+/// lattice planes would leave a slab along it with no cell and its face without inflow cells
+/// (overlap/ImaginaryCells.cpp: a face at 1.232 m, cells to 1.22 m, bore nothing). A coordinate
+/// already on a plane is kept as written. The checks of validate() read the region as given.
+Box onFineLattice(const Box& b, const Scene& s) {
+  const double l = s.overlap->spacing, eps = 1e-9;
+  Box g = b;
+  for (int a = 0; a < 3; ++a) {
+    const double o = s.tank.min[a], lo = (b.min[a] - o) / l, hi = (b.max[a] - o) / l;
+    if (std::abs(lo - std::round(lo)) > eps) g.min[a] = o + std::floor(lo) * l;
+    if (std::abs(hi - std::round(hi)) > eps) g.max[a] = o + std::ceil(hi) * l;
+  }
+  g.min = g.min.cwiseMax(s.tank.min);
+  g.max = g.max.cwiseMin(s.tank.max);
+  return g;
+}
+
 /// overlap.around: the bounding box of the named probes (a height probe is its column, from
 /// the tank's floor to the highest initial water, which is as high as the water it measures can
 /// stand), grown by margin coarse spacings and clipped to the tank.
@@ -298,11 +316,11 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
     const bool around = !s.overlap->around.empty() || (on["around"].IsDefined() && !region);
     if (!region && !around) r.fail(on, "overlap", "needs a region: overlap.region, or overlap.around with probe names");
     if (around) {
-      const Box built = regionAround(r, on, s);
+      const Box built = regionAround(r, on, s), used = onFineLattice(built, s);
       const Box& given = s.overlap->region;
-      if (region && (built.min != given.min || built.max != given.max))
+      if (region && (used.min != given.min || used.max != given.max))
         r.fail(on["around"], "overlap.around",
-               "give overlap.region or overlap.around, not both (around builds " + fmtBox(built) + ")");
+               "give overlap.region or overlap.around, not both (around builds " + fmtBox(used) + ")");
       s.overlap->region = built;
     }
     const auto& o = *s.overlap;
@@ -325,6 +343,8 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
                "region is smaller than 2 band_layers + 2 = " + std::to_string(fineCells) + " fine spacings across (" +
                    fmt(w) + " m along " + axis + ")" + built);
     }
+    // Checked as given (or built), used as grown to the lattice.
+    s.overlap->region = onFineLattice(o.region, s);
   }
   checkFits(r, root, s);
 }
