@@ -301,8 +301,14 @@ void Comparison::surfaceMetrics(MpsRun& run, json& out) {
                             ? run.info.raw["scene"].value("output", json::object()).value("vtk_types", json())
                             : json();
     ParticleFrame f = readVtu(fr.file, types == json::array({"fluid"}));
-    const Box* ov = run.info.overlap_region ? &*run.info.overlap_region : nullptr;
-    auto mask = compositeFluidMask(f, ov);
+    const Box* own = run.info.overlap_region ? &*run.info.overlap_region : nullptr;
+    // A run without a region (a uniform run beside an overlapping one) is read over the first
+    // other run's region too, so that the two can be compared on the same part of the surface.
+    const Box* ov = own;
+    std::string region_of;
+    for (const auto& o : runs_)
+      if (!ov && o.info.overlap_region) ov = &*o.info.overlap_region, region_of = o.label;
+    auto mask = compositeFluidMask(f, own);
     std::size_t nfs = 0;
     for (std::size_t i = 0; i < f.size(); ++i) nfs += mask[i] && f.free_surface[i] == 1;
     j["free_surface_particles"] = nfs;
@@ -331,6 +337,7 @@ void Comparison::surfaceMetrics(MpsRun& run, json& out) {
     }
     j["whole"] = distJson(distanceStats(whole));
     if (ov) j["overlap"] = distJson(distanceStats(inside));
+    if (!region_of.empty()) j["overlap_region_of"] = region_of;
 
     // depth maps
     DepthGrid g = gridFor(run.info, opt_.depth_cell);

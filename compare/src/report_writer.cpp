@@ -207,7 +207,8 @@ void writeReport(const std::filesystem::path& file, const json& m, const std::ve
   section("Water height", 'H', "H2", "height", heightTable);
 
   o << "\n## Free surface\n\nDistance from the MPS free-surface particles (fluid, `free_surface == 1`; "
-       "fine level inside the overlap region) of the frame nearest each time to the VOF alpha = 0.5 isosurface; "
+       "fine level inside the overlap region) of the frame nearest each time to the VOF alpha = 0.5 isosurface "
+       "(overlap: inside the region; a run without one, inside the first given run's); "
        "depth maps h(x, y) (MPS: particle volume per column / cell area; VOF: wet length of vertical lines "
        "through the isosurface).\n\n"
        "| run | time [s] | MPS frame [s] | VOF surface [s] | points | mean [m] | p95 [m] | max [m] | overlap points | "

@@ -132,6 +132,39 @@ TEST(App, WritesMetricsReportAndPlots) {
   }
 }
 
+// A uniform run beside an overlapping one is read over the overlapping run's region too
+// (surface.<t>.overlap, with overlap_region_of), so the two compare on the same surface: its
+// particles at z = 0.28 over the whole tank, the plane at 0.25, the region x < 1.5 holds 150.
+TEST(App, AUniformRunIsReadOverTheOverlappingRunsRegion) {
+  Fixture f;
+  const fs::path uni = f.d / "uniform-run";
+  std::vector<FixtureParticle> frame;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const double x = 0.05 + 0.1 * i, y = 0.05 + 0.1 * j;
+      frame.push_back({{x, y, 0.28}, 0, 1, 0});
+      frame.push_back({{x, y, 0.10}, 0, 0, 0});
+    }
+  writeMpsRun(uni, "time,P1,H2\n0,0,0\n1,0,0\n",
+              R"({"status": "completed", "end_time": 1.0, "steps": 1000, "wall_time_s": 50,
+                  "scene": {"name": "synthetic-uni", "resolution": {"spacing": 0.02},
+                    "geometry": {"tank": {"min": [0,0,0], "max": [3.22,1,1]}, "obstacles": []}}})",
+              {{0.56, frame}});
+  std::string out;
+  ASSERT_EQ(f.runTool("--mps " + uni.string() + ":uni " + f.common() + " --out " + (f.d / "rep").string(), &out), 0)
+      << out;
+  const auto m = load(f.d / "rep" / "metrics.json");
+  const auto& s = m["runs"]["uni"]["surface"]["0.56"];
+  EXPECT_EQ(s["whole"]["count"].get<int>(), 300);
+  ASSERT_TRUE(s.contains("overlap")) << s.dump();
+  EXPECT_EQ(s["overlap"]["count"].get<int>(), 150);
+  EXPECT_NEAR(s["overlap"]["mean"].get<double>(), 0.03, 1e-6);
+  EXPECT_EQ(s["overlap_region_of"].get<std::string>(), "ov");
+  // the overlapping run reads its own region, as before
+  EXPECT_NEAR(m["runs"]["ov"]["surface"]["0.56"]["overlap"]["mean"].get<double>(), 0.05, 1e-6);
+  EXPECT_FALSE(m["runs"]["ov"]["surface"]["0.56"].contains("overlap_region_of"));
+}
+
 TEST(App, CriteriaExitCodes) {
   Fixture f;
   writeFile(f.d / "ok.yaml", "runs.ov.P1.vs_exp.peak_rel_error: {max: 0.5}\nruns.*.P1.peak: {min: 1000}\n");
