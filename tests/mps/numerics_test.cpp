@@ -111,6 +111,29 @@ TEST(PressureGradient, CorrectionIsExactForALinearFieldAtASurface) {
   EXPECT_GT(corrected.correctedCount(), long(l.parts.size() / 2));
 }
 
+// numerics.gradient_reference_ramp: under the space potential the minimum gradient's reference
+// is p_min at n >= n0 and 0 below; a surface particle whose n crosses n0 gets a push of
+// p_min sum W r / r^2 at once. With a ramp the gradient is continuous at n0 and reaches the
+// jump's value at (1 - ramp) n0.
+TEST(PressureGradient, ReferenceRampIsContinuousAtN0) {
+  Lattice l(kL0, 4, kRe, 0);  // z <= 0: the layer z = 0 is the free surface
+  for (std::size_t i = 0; i < l.parts.size(); ++i) l.parts.p[i] = 500.0 - 9800.0 * l.parts.pos[i].z();
+  const std::size_t top = l.centre;
+  const double* w = l.w.data() + l.nl.start[top];
+  const double n0 = l.c.n0;
+  auto at = [&](const PressureGradient& g, double n) {
+    l.parts.n[top] = n;
+    return g.at(l.parts, l.nl, l.c, w, top);
+  };
+  const PressureGradient jump(Gradient::Minimum, false, 0.2, SolidNeighbours::Value, Vec3::Zero(), true, 0.0);
+  const PressureGradient ramp(Gradient::Minimum, false, 0.2, SolidNeighbours::Value, Vec3::Zero(), true, 0.3);
+  const double eps = 1e-9 * n0, scale = 9800.0;
+  EXPECT_GT((at(jump, n0 - eps) - at(jump, n0 + eps)).norm(), 0.1 * scale);
+  EXPECT_LT((at(ramp, n0 - eps) - at(ramp, n0 + eps)).norm(), 1e-6 * scale);
+  EXPECT_EQ(at(ramp, n0 + eps), at(jump, n0 + eps));
+  EXPECT_LT((at(ramp, 0.69 * n0) - at(jump, 0.69 * n0)).norm(), 1e-9 * scale);
+}
+
 // A lone pair has no usable corrective matrix: the gradient falls back to the plain form.
 TEST(PressureGradient, ThinNeighbourhoodFallsBackToThePlainForm) {
   Lattice l(kL0, 1, kRe);

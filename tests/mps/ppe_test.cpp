@@ -444,3 +444,42 @@ TEST_P(PpePreconditioner, PrescribedNeighboursStayOutOfTheSystem) {
     }
   }
 }
+
+// numerics.dummies_in_ppe: the block's two bottom layers are dummies (no rows, as a floor's
+// dummy layers are), its two outer layers elsewhere prescribed hydrostatic, the 4^3 inside the
+// unknowns (r_e = 2.1 l0 reaches two layers). With the dummies as hydrostatic neighbours
+// p_i + rho g.(r_d - r_i) every row is exact for the hydrostatic field and the solve returns it;
+// left out, the rows next to them have a stencil cut below and the solve is off there.
+TEST(LaplacianPpe, HydrostaticDummiesMakeTheRowsAboveThemExact) {
+  const double rho = 1000.0, g = 9.8, top = 0.35;
+  auto hydrostatic = [&](const Vec3& x) { return rho * g * (top - x.z()); };
+  auto solve = [&](bool dummies) {
+    Block b;
+    std::vector<std::uint8_t> unknown(b.parts.size(), 0), fixed(b.parts.size(), 0);
+    for (std::size_t i = 0; i < b.parts.size(); ++i) {
+      const auto& x = b.parts.pos[i];
+      const bool inner = (x.array() > 0.09).all() && (x.array() < 0.26).all();
+      if (x.z() < 0.06) b.parts.kind[i] = Kind::Dummy;
+      b.parts.surface[i] = 0;
+      unknown[i] = inner;
+      fixed[i] = !inner && x.z() > 0.06;
+      b.parts.p[i] = fixed[i] ? hydrostatic(x) : 0.0;
+    }
+    std::vector<double> src(b.parts.size(), 0.0);
+    LaplacianPpe ppe(0.0, 1e-12, 5000);
+    PpeProblem pb{b.parts, b.nl, b.c, 1e-3, rho, unknown, src};
+    pb.fixed = &fixed;
+    pb.gravity = Vec3(0, 0, -g);
+    pb.hydrostatic_dummies = dummies;
+    std::vector<double> p = b.parts.p;
+    EXPECT_TRUE(ppe.solve(pb, p).converged);
+    double worst = 0;
+    int rows = 0;
+    for (std::size_t i = 0; i < b.parts.size(); ++i)
+      if (unknown[i]) worst = std::max(worst, std::abs(p[i] - hydrostatic(b.parts.pos[i]))), ++rows;
+    EXPECT_EQ(rows, 4 * 4 * 4);
+    return worst;
+  };
+  EXPECT_LT(solve(true), 1e-6 * rho * g * top);
+  EXPECT_GT(solve(false), 0.05 * rho * g * 0.05);  // more than 5 % of rho g l0
+}

@@ -216,6 +216,7 @@ PpeStats Level::solvePressure(double dt) {
   m_.source->compute(SourceInput{parts_, nl_, c_, pairw_, rowIdx_, unknown_, dtSource, phys_.density, spp}, source_);
   PpeProblem pb{parts_, nl_, c_, dt, phys_.density, unknown_, source_};
   pb.mirror_solids = m_.wall->mirrorsSolids();
+  pb.hydrostatic_dummies = num_.dummies_in_ppe;
   pb.space_potential = spp ? num_.space_potential_scale : 0.0;
   pb.gravity = phys_.gravity;
   if (c_.w_lap.re == c_.w_n.re) pb.pair_weights = &pairw_;

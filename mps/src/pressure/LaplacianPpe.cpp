@@ -115,8 +115,11 @@ void LaplacianPpe::assemble(const PpeProblem& pb) {
       const auto j = nbrs[k];
       const bool inSystem = row_of_[j] >= 0;
       const bool prescribed = !inSystem && pb.fixed && (*pb.fixed)[j];
-      if (pb.mirror_solids && !inSystem && !prescribed && parts.kind[j] != Kind::Fluid) {
-        // Neumann wall: the solid neighbour mirrors p_i hydrostatically, a known difference.
+      const bool mirrored =
+          pb.mirror_solids ? parts.kind[j] != Kind::Fluid : pb.hydrostatic_dummies && parts.kind[j] == Kind::Dummy;
+      if (mirrored && !inSystem && !prescribed) {
+        // Neumann wall, or a dummy under numerics.dummies_in_ppe: the neighbour mirrors p_i
+        // hydrostatically, a known difference.
         const double wij = lapCoef * (stored ? stored[k] : pb.c.w_lap((parts.pos[j] - xi).norm()));
         rhsFixed += wij * rho * pb.gravity.dot(parts.pos[j] - xi);
         continue;

@@ -7,8 +7,13 @@
 namespace overmps {
 
 PressureGradient::PressureGradient(Gradient form, bool correction, double threshold, SolidNeighbours solids,
-                                   const Vec3& rho_g, bool space_potential)
-    : correction_(correction), solids_(solids), spp_(space_potential), rho_g_(rho_g), threshold_(threshold) {
+                                   const Vec3& rho_g, bool space_potential, double reference_ramp)
+    : correction_(correction),
+      solids_(solids),
+      spp_(space_potential),
+      rho_g_(rho_g),
+      threshold_(threshold),
+      ramp_(reference_ramp) {
   ref_ = form == Gradient::Minimum      ? Reference::Minimum
          : form == Gradient::Difference ? Reference::Self
                                         : Reference::Negative;
@@ -95,7 +100,11 @@ Vec3 PressureGradient::at(const Particles& parts, const NeighborList& nl, const 
     const double re2 = c.w_n.re * c.w_n.re;
     for (auto j : nl.of(i))
       if ((x[j] - x[i]).squaredNorm() < re2) ref = std::min(ref, value(parts, i, j));
-    if (spp_ && parts.n[i] < c.n0) ref = std::min(ref, 0.0);
+    if (spp_ && parts.n[i] < c.n0) {
+      // the atmosphere's p = 0 counts for the minimum, fully at once or over the ramp
+      const double theta = ramp_ > 0 ? std::min(1.0, (c.n0 - parts.n[i]) / (ramp_ * c.n0)) : 1.0;
+      ref = std::min(ref, (1.0 - theta) * ref);
+    }
   }
   return withReference(parts, nl, c, w, i, ref);
 }

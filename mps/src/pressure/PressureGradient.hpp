@@ -35,8 +35,10 @@ class PressureGradient {
   /// space_potential: a particle short of n0 sees the atmosphere as a neighbour at p = 0, half
   /// a spacing out along the normal -sum_j W_ij r_ij / |.|, weighted W(l0/2) min(1, 2 (n0 - n_i)
   /// / n0): it completes the corrective matrix at a free surface and counts for the minimum.
+  /// reference_ramp (numerics.gradient_reference_ramp): the width in n / n0 over which the
+  /// minimum's reference falls from p_min to 0 below n0 under the space potential; 0: a jump.
   PressureGradient(Gradient form, bool correction, double threshold, SolidNeighbours solids = SolidNeighbours::Value,
-                   const Vec3& rho_g = Vec3::Zero(), bool space_potential = false);
+                   const Vec3& rho_g = Vec3::Zero(), bool space_potential = false, double reference_ramp = 0);
 
   /// C_i (or the uncorrected d/n0 I) of every particle listed, from the stored pair weights.
   void prepare(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
@@ -68,6 +70,7 @@ class PressureGradient {
   bool spp_;
   Vec3 rho_g_;
   double threshold_;
+  double ramp_;
   std::vector<Mat3> m_;
   long corrected_count_ = 0;
 };

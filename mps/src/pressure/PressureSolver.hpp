@@ -30,6 +30,9 @@ struct PpeProblem {
   /// Neumann walls: wall and dummy neighbours (not unknowns) enter a row with the mirrored
   /// p_j = p_i + rho g.(r_j - r_i), a known term (NeumannWall, wall/WallPressure.hpp).
   bool mirror_solids = false;
+  /// Dummy neighbours enter a row with the hydrostatic p_d = p_i + rho g.(r_d - r_i), a known
+  /// term, instead of being left out (numerics.dummies_in_ppe).
+  bool hydrostatic_dummies = false;
   /// Space potential (numerics.free_surface), 0: off; else every row with a thin neighbourhood
   /// gets a virtual neighbour at p = 0 of weight space_potential spp_scale max(0, n0 - n_i)
   /// (numerics.space_potential_scale; spp_scale: LevelConstants).

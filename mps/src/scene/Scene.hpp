@@ -124,6 +124,14 @@ struct Numerics {
   /// little compressed): 2 brings still water's floor to +2.0 % of rho g h (1: +5.7 %) and the
   /// P1 peak at 0.04 m to +10 % (1: +54 %) (docs/validation.md, "Numerics: the variants").
   double space_potential_scale = 2.0;
+  /// Under the space potential the minimum gradient's reference is 0 below n0, p_min above it;
+  /// > 0: it falls from p_min to 0 as n goes from n0 to (1 - this) n0 instead of jumping
+  /// (pressure/PressureGradient.cpp). Still water over 20 s was no quieter (docs/validation.md).
+  double gradient_reference_ramp = 0.0;
+  /// Dummy neighbours enter the PPE rows with the hydrostatic p_d = p_i + rho g.(r_d - r_i)
+  /// instead of being left out, so that a row next to the dummies is exact for a hydrostatic
+  /// field (pressure/LaplacianPpe.cpp). Measured, not the default (docs/validation.md).
+  bool dummies_in_ppe = false;
   /// alpha of an artificial viscosity nu_a = alpha l0 sqrt(|g| l0) added to the physical one
   /// (it damps the modes of a particle's size); 0: off.
   double artificial_viscosity = 0.2;

@@ -148,6 +148,11 @@ std::vector<SceneKey> makeTable() {
        "fluid centres kept this far from the walls' faces, velocity into them removed; 0: off"},
       {"numerics.space_potential_scale", SCENE_FIELD(numerics.space_potential_scale), positive(), "",
        "the space potential's virtual p = 0 neighbour, times the weight that is exact on a flat lattice"},
+      {"numerics.gradient_reference_ramp", SCENE_FIELD(numerics.gradient_reference_ramp), closed(0, 1), "",
+       "space potential: the minimum gradient's reference falls from p_min to 0 as n goes from n0 to (1 - this) n0; "
+       "0: at n0"},
+      {"numerics.dummies_in_ppe", SCENE_FIELD(numerics.dummies_in_ppe), any(), "",
+       "dummy neighbours enter the PPE rows at p_i + rho g.(r_d - r_i) instead of being left out"},
       {"numerics.artificial_viscosity", SCENE_FIELD(numerics.artificial_viscosity), nonNegative(), "",
        "alpha of an added viscosity alpha l0 sqrt(|g| l0); 0: off"},
       {"numerics.artificial_viscosity_at_walls", SCENE_FIELD(numerics.artificial_viscosity_at_walls), any(), "",
