@@ -124,12 +124,12 @@ struct Numerics {
   /// little compressed): 2 brings still water's floor to +2.0 % of rho g h (1: +5.7 %) and the
   /// P1 peak at 0.04 m to +10 % (1: +54 %) (docs/validation.md, "Numerics: the variants").
   double space_potential_scale = 2.0;
-  /// Under the space potential the minimum gradient's reference is 0 below n0, p_min above it;
-  /// > 0: it falls from p_min to 0 as n goes from n0 to (1 - this) n0 instead of jumping
-  /// (pressure/PressureGradient.cpp). Measured, not the default: 0.1 holds the 0.025 m still
-  /// water at 0.034 m/s (0 at 0.087), the 0.05 m at 0.054 (0.056), and H4 at 1 s is higher at
-  /// 0.04 m (docs/validation.md, "Numerics: the variants").
-  double gradient_reference_ramp = 0.0;
+  /// Under the space potential the minimum gradient's reference falls from p_min to 0 as n goes
+  /// from n0 to (1 - this) n0 (pressure/PressureGradient.cpp); 0: it jumps to 0 below n0. 0.1
+  /// holds the 0.025 m still water at 0.034 m/s (0: 0.087) and makes the 0.04 m P1 peak
+  /// independent of halving the step (0: +9 %); H4 at 1 s is higher at 0.04 m
+  /// (docs/validation.md, "Numerics: the variants", "The reference ramp as the default").
+  double gradient_reference_ramp = 0.1;
   /// Dummy neighbours enter the PPE rows with the hydrostatic p_d = p_i + rho g.(r_d - r_i)
   /// instead of being left out, so that a row next to the dummies is exact for a hydrostatic
   /// field (pressure/LaplacianPpe.cpp). Measured, not the default (docs/validation.md).
