@@ -15,9 +15,10 @@
 # experiment went 0.1241 -> 0.1290 and the depth maps 0.0201 -> 0.0207 m: those bounds stay).
 # On 2026-12-17 the H2 bound against the experiment over 0-0.6 s was LOOSENED (0.11 -> 0.16):
 # the defaults' front reaches H2 about 60 ms late, the plain method's 48 ms (its NMAE 0.076);
-# that regression is reported in the closing notes of issue 12, not hidden. RE-MEASURE AND RESET THEM WHEN THE NUMERICS CHANGE (run the
-# test with KEEP_TEST_DIRS=1 and read <tmp>/report/metrics.json). Each line: measured value ->
-# bound (margin). Without OpenFOAM, tests/ci/ci_compare.sh drops the vof / vs_vof / surface lines.
+# that regression is reported in the closing notes of issue 12, not hidden.
+# RE-MEASURE AND RESET THEM WHEN THE NUMERICS CHANGE (run the test with KEEP_TEST_DIRS=1 and
+# read <tmp>/report/metrics.json). Each line: measured value -> bound (margin). Without
+# OpenFOAM, tests/ci/ci_compare.sh drops the vof / vs_vof / surface lines.
 
 # --- run status: the script fails on a non-zero exit (3 = diverged); a run that stopped
 #     early also ends before 0.6 s. Fluid volume: measured 0 (no loss) -> within +-1 %.
