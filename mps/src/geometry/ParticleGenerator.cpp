@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 
 namespace overmps {
@@ -17,6 +18,54 @@ bool inFluidDomain(const GeometrySpec& spec, const Vec3& x) {
   return true;
 }
 
+namespace {
+
+/// The wall and dummy layers of an obstacle on its own lattice (obstacle_faces; the header).
+void addObstacleLayers(const GeometrySpec& spec, const Box& o, const std::function<bool(const Vec3&)>& clipped,
+                       Particles& out) {
+  const double eps = 1e-9 * spec.spacing;
+  std::array<int, 3> n{};
+  Vec3 h;
+  std::array<bool, 3> lowOpen{}, highOpen{};
+  for (int a = 0; a < 3; ++a) {
+    const double w = o.max[a] - o.min[a];
+    n[a] = std::max(1, int(std::lround(w / spec.spacing)));
+    h[a] = w / n[a];
+    lowOpen[a] = o.min[a] > spec.tank.min[a] + eps;
+    highOpen[a] = o.max[a] < spec.tank.max[a] - eps;
+  }
+  // Depth of a point: 1 + its layers to the nearest face the fluid can touch, and that face.
+  auto depth = [&](const std::array<int, 3>& c, int& axis, int& layer) {
+    int d = std::numeric_limits<int>::max();
+    for (int a = 0; a < 3; ++a) {
+      if (lowOpen[a] && c[a] + 1 < d) d = c[a] + 1, axis = a, layer = 0;
+      if (highOpen[a] && n[a] - c[a] < d) d = n[a] - c[a], axis = a, layer = n[a] - 1;
+    }
+    return d;
+  };
+  auto index = [&](const std::array<int, 3>& c) { return (std::size_t(c[2]) * n[1] + c[1]) * n[0] + c[0]; };
+  std::vector<std::int32_t> particleAt(std::size_t(n[0]) * n[1] * n[2], -1);
+  std::vector<std::pair<std::size_t, std::size_t>> refs;  // (dummy, the lattice index of its wall)
+  std::array<int, 3> c{};
+  for (c[2] = 0; c[2] < n[2]; ++c[2])
+    for (c[1] = 0; c[1] < n[1]; ++c[1])
+      for (c[0] = 0; c[0] < n[0]; ++c[0]) {
+        const Vec3 x = o.min + Vec3(c[0] + 0.5, c[1] + 0.5, c[2] + 0.5).cwiseProduct(h);
+        int axis = 0, layer = 0;
+        const int d = depth(c, axis, layer);
+        if (d > spec.wall_layers || !spec.tank.containsOpen(x) || clipped(x)) continue;
+        out.add(x, d == 1 ? Kind::Wall : Kind::Dummy);
+        particleAt[index(c)] = std::int32_t(out.size() - 1);
+        if (d == 1) continue;
+        auto w = c;
+        w[axis] = layer;
+        refs.emplace_back(out.size() - 1, index(w));
+      }
+  for (const auto& [dummy, wall] : refs) out.wall_ref[dummy] = particleAt[wall];
+}
+
+}  // namespace
+
 Particles generateParticles(const GeometrySpec& spec) {
   const double h = spec.spacing;
   const int L = spec.wall_layers;
@@ -27,6 +76,11 @@ Particles generateParticles(const GeometrySpec& spec) {
   auto point = [&](int i, int j, int k) {
     return Vec3(spec.tank.min.x() + (i - L + 0.5) * h, spec.tank.min.y() + (j - L + 0.5) * h,
                 spec.tank.min.z() + (k - L + 0.5) * h);
+  };
+  // With obstacle_faces the obstacles' insides are left to addObstacleLayers.
+  auto insideObstacle = [&](const Vec3& x) {
+    return spec.obstacle_faces &&
+           std::any_of(spec.obstacles.begin(), spec.obstacles.end(), [&](const Box& o) { return o.containsOpen(x); });
   };
   constexpr std::uint8_t kFar = std::numeric_limits<std::uint8_t>::max();
   std::vector<std::uint8_t> dist(total, kFar);
@@ -41,6 +95,7 @@ Particles generateParticles(const GeometrySpec& spec) {
         for (int i = 0; i < cnt[0]; ++i) {
           auto& d = dist[index(i, j, k)];
           if (d != kFar) continue;
+          if (insideObstacle(point(i, j, k))) continue;
           if (spec.open_top && point(i, j, k).z() >= spec.tank.max.z() - 1e-9 * h) continue;
           bool touch = false;
           for (int dk = -1; dk <= 1 && !touch; ++dk)
@@ -59,7 +114,7 @@ Particles generateParticles(const GeometrySpec& spec) {
       return (x.array() >= b.min.array() - eps).all() && (x.array() < b.max.array() - eps).all();
     });
   };
-  auto clipped = [&](const Vec3& x) { return spec.clip && !spec.clip->contains(x); };
+  const std::function<bool(const Vec3&)> clipped = [&](const Vec3& x) { return spec.clip && !spec.clip->contains(x); };
 
   Particles out;
   std::vector<std::int32_t> particleAt(total, -1);
@@ -97,6 +152,8 @@ Particles generateParticles(const GeometrySpec& spec) {
             }
         out.wall_ref[particleAt[id]] = ref;
       }
+  if (spec.obstacle_faces)
+    for (const auto& o : spec.obstacles) addObstacleLayers(spec, o, clipped, out);
   return out;
 }
 

@@ -16,6 +16,8 @@ struct GeometrySpec {
   double spacing = 0;
   int wall_layers = 3;
   std::optional<Box> clip;  ///< emit only particles inside this box (a fine level's region)
+  /// Obstacles get a lattice of their own with a wall layer under each face (numerics.obstacle_walls).
+  bool obstacle_faces = false;
 };
 
 /// Fills a cubic lattice aligned with the tank's min corner (points at min + (k + 1/2) spacing):
@@ -24,6 +26,14 @@ struct GeometrySpec {
 /// Chebyshev lattice distance 1 from it become wall particles, at distance 2..wall_layers dummy
 /// particles (each dummy takes the pressure of its nearest wall particle). With an open top
 /// nothing is placed at or above the tank's top.
+///
+/// With obstacle_faces the tank's lattice places nothing inside an obstacle; the box is filled
+/// instead with points min + (k + 1/2) h_a, h_a = size_a / max(1, round(size_a / spacing)), so
+/// that each face not on the tank's boundary has a layer half a spacing h_a inside it: the
+/// points 1 layer deep become wall particles, those 2..wall_layers deep dummies (each with
+/// the pressure of the wall particle under its nearest face). Without it a face that falls
+/// between lattice mid-planes has its wall up to 1.5 spacings inside it, and the fluid that
+/// reaches the face is held there by numerics.wall_distance rather than by the pressure.
 Particles generateParticles(const GeometrySpec& spec);
 
 /// True when x lies in the tank and outside every obstacle (the space a fluid particle may use).

@@ -23,6 +23,7 @@ enum class Gradient { Minimum, Conservative, Difference };   ///< numerics.gradi
 enum class Source { Mixed, HighOrder, HighOrderEcs };        ///< numerics.source
 enum class Shifting { None, Fickian, Optimised };            ///< numerics.shifting
 enum class WallModel { Ppe, Pushing, Neumann };              ///< numerics.wall_pressure
+enum class ObstacleWalls { Lattice, Faces };                 ///< numerics.obstacle_walls
 enum class FreeSurface { Dirichlet, SpacePotential };        ///< numerics.free_surface
 enum class ViscosityForm { Laplacian, Residual, Approach };  ///< numerics.artificial_viscosity_form
 enum class BandGradient { Difference, Conservative };        ///< overlap.gradient
@@ -69,6 +70,12 @@ struct Numerics {
   double collision_distance = 0.5;   ///< in spacings; pairs closer than this collide
   double restitution = 0.2;          ///< coefficient of the collision model (Lee et al. 2011)
   int wall_layers = 3;               ///< one wall layer and wall_layers-1 dummy layers
+  /// Where an obstacle's wall and dummy particles sit: "lattice" (the tank's lattice points
+  /// inside the box, so the first wall layer is up to 1.5 spacings inside a face that is not on
+  /// a lattice mid-plane) or "faces" (a lattice of the box's own, its spacing per axis the
+  /// box's size over a whole number of layers, so every face has its wall layer half a spacing
+  /// inside it) (geometry/ParticleGenerator.hpp).
+  ObstacleWalls obstacle_walls = ObstacleWalls::Lattice;
   bool clamp_negative_pressure = true;
   double max_speed = 20.0;  ///< m/s; a particle faster than this means the run diverged
   /// Fluid particles through a wall (beyond its layers) are removed and counted; more than this

@@ -116,6 +116,8 @@ std::vector<SceneKey> makeTable() {
        "restitution of the collision model (Lee et al. 2011)"},
       {"numerics.wall_layers", SCENE_FIELD(numerics.wall_layers), closed(2, 8), "",
        "particle layers of a wall: one wall layer, the rest dummies"},
+      {"numerics.obstacle_walls", SCENE_CHOICE(numerics.obstacle_walls, "lattice", "faces"), any(), "",
+       "an obstacle's wall particles: the tank's lattice points in it; a lattice of its own, a layer under each face"},
       {"numerics.clamp_negative_pressure", SCENE_FIELD(numerics.clamp_negative_pressure), any(), "",
        "negative PPE pressures set to 0"},
       {"numerics.max_speed", SCENE_FIELD(numerics.max_speed), positive(), "m/s",

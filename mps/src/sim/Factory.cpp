@@ -20,7 +20,14 @@ Box levelBounds(const Scene& scene, double spacing) {
 }
 
 std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::optional<Box>& clip) {
-  GeometrySpec g{scene.tank, scene.open_top, scene.obstacles, scene.fluid, spacing, scene.numerics.wall_layers, clip};
+  GeometrySpec g{scene.tank,
+                 scene.open_top,
+                 scene.obstacles,
+                 scene.fluid,
+                 spacing,
+                 scene.numerics.wall_layers,
+                 clip,
+                 scene.numerics.obstacle_walls == ObstacleWalls::Faces};
   const auto& n = scene.numerics;
   Level::Methods m;
   m.pressure = std::make_unique<LaplacianPpe>(n.compressibility, n.ppe_tolerance, n.ppe_max_iterations,
