@@ -32,8 +32,9 @@ struct GeometrySpec {
 /// that each face not on the tank's boundary has a layer half a spacing h_a inside it: the
 /// points 1 layer deep become wall particles, those 2..wall_layers deep dummies (each with
 /// the pressure of the wall particle under its nearest face). Without it a face that falls
-/// between lattice mid-planes has its wall up to 1.5 spacings inside it, and the fluid that
-/// reaches the face is held there by numerics.wall_distance rather than by the pressure.
+/// between lattice mid-planes has its wall up to 1.5 spacings inside it, and where the wall
+/// guard's line lies against that wall changes with the spacing (docs/validation.md, "The
+/// box's walls at its faces"). Obstacles must not touch each other then (the scene refuses it).
 Particles generateParticles(const GeometrySpec& spec);
 
 /// True when x lies in the tank and outside every obstacle (the space a fluid particle may use).

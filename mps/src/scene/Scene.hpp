@@ -74,7 +74,9 @@ struct Numerics {
   /// inside the box, so the first wall layer is up to 1.5 spacings inside a face that is not on
   /// a lattice mid-plane) or "faces" (a lattice of the box's own, its spacing per axis the
   /// box's size over a whole number of layers, so every face has its wall layer half a spacing
-  /// inside it) (geometry/ParticleGenerator.hpp).
+  /// inside it) (geometry/ParticleGenerator.hpp). "faces" is the right geometry but its P1
+  /// peaks at 0.05-0.02 m converge no better and miss the 25 % at 0.04 m (+27 %; lattice +14 %)
+  /// (docs/validation.md, "The box's walls at its faces").
   ObstacleWalls obstacle_walls = ObstacleWalls::Lattice;
   bool clamp_negative_pressure = true;
   double max_speed = 20.0;  ///< m/s; a particle faster than this means the run diverged

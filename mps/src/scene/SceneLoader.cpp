@@ -276,6 +276,15 @@ void validate(const SceneReader& r, const YAML::Node& root, Scene& s) {
     if (!(t.contains(o.min) && t.contains(o.max)))
       r.fail(root["geometry"]["obstacles"][i], "geometry.obstacles[" + std::to_string(i) + "]",
              "obstacle lies outside the tank");
+    // Each box has a lattice of its own under numerics.obstacle_walls: faces: two boxes that
+    // meet would put their layers on top of each other and count a shared face as wet.
+    for (size_t j = 0; j < i && s.numerics.obstacle_walls == ObstacleWalls::Faces; ++j) {
+      const auto& q = s.obstacles[j];
+      if ((o.min.array() <= q.max.array()).all() && (o.max.array() >= q.min.array()).all())
+        r.fail(root["geometry"]["obstacles"][i], "geometry.obstacles[" + std::to_string(i) + "]",
+               "touches or overlaps obstacle " + std::to_string(j) +
+                   ", which numerics.obstacle_walls: faces cannot build (each box is a lattice of its own)");
+    }
   }
   for (size_t i = 0; i < s.fluid.size(); ++i) {
     const auto& f = s.fluid[i];
