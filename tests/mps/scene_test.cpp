@@ -297,10 +297,10 @@ TEST(SceneKeys, ModesAreWordsOfTheTable) {
       EXPECT_NE(std::string(e.what()).find("must be '" + c->choices[0] + "'"), std::string::npos) << e.what();
     }
   }
-  // numerics.gradient, .source, .shifting, .wall_pressure, .free_surface,
+  // numerics.gradient, .source, .shifting, .wall_pressure, .obstacle_walls, .free_surface,
   // .artificial_viscosity_form, output.vtk_precision, overlap.gradient, .virtual_neighbour,
   // .band, .exchange, .crossing
-  EXPECT_EQ(modes, 12);
+  EXPECT_EQ(modes, 13);
   EXPECT_EQ(loadSceneFromString(kGood, "g.yaml", {"numerics.gradient=conservative"}).numerics.gradient,
             Gradient::Conservative);
 }
