@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <limits>
 
 namespace overmps {
@@ -21,8 +20,7 @@ bool inFluidDomain(const GeometrySpec& spec, const Vec3& x) {
 namespace {
 
 /// The wall and dummy layers of an obstacle on its own lattice (obstacle_faces; the header).
-void addObstacleLayers(const GeometrySpec& spec, const Box& o, const std::function<bool(const Vec3&)>& clipped,
-                       Particles& out) {
+void addObstacleLayers(const GeometrySpec& spec, const Box& o, Particles& out) {
   const double eps = 1e-9 * spec.spacing;
   std::array<int, 3> n{};
   Vec3 h;
@@ -53,7 +51,7 @@ void addObstacleLayers(const GeometrySpec& spec, const Box& o, const std::functi
         const Vec3 x = o.min + Vec3(c[0] + 0.5, c[1] + 0.5, c[2] + 0.5).cwiseProduct(h);
         int axis = 0, layer = 0;
         const int d = depth(c, axis, layer);
-        if (d > spec.wall_layers || !spec.tank.containsOpen(x) || clipped(x)) continue;
+        if (d > spec.wall_layers || !spec.tank.containsOpen(x) || (spec.clip && !spec.clip->contains(x))) continue;
         out.add(x, d == 1 ? Kind::Wall : Kind::Dummy);
         particleAt[index(c)] = std::int32_t(out.size() - 1);
         if (d == 1) continue;
@@ -114,7 +112,7 @@ Particles generateParticles(const GeometrySpec& spec) {
       return (x.array() >= b.min.array() - eps).all() && (x.array() < b.max.array() - eps).all();
     });
   };
-  const std::function<bool(const Vec3&)> clipped = [&](const Vec3& x) { return spec.clip && !spec.clip->contains(x); };
+  auto clipped = [&](const Vec3& x) { return spec.clip && !spec.clip->contains(x); };
 
   Particles out;
   std::vector<std::int32_t> particleAt(total, -1);
@@ -153,7 +151,7 @@ Particles generateParticles(const GeometrySpec& spec) {
         out.wall_ref[particleAt[id]] = ref;
       }
   if (spec.obstacle_faces)
-    for (const auto& o : spec.obstacles) addObstacleLayers(spec, o, clipped, out);
+    for (const auto& o : spec.obstacles) addObstacleLayers(spec, o, out);
   return out;
 }
 
