@@ -141,12 +141,17 @@ struct Numerics {
   double gradient_reference_ramp = 0.1;
   /// The uncorrected gradient divides by max(this n0, min(n_i, n0)) instead of n0, so that a
   /// particle short of neighbours (a free surface) is pushed by the mean of those it has
-  /// (pressure/PressureGradient.hpp); 1: n0 (Koshizuka & Oka 1996).
-  double gradient_density_floor = 1.0;
+  /// (pressure/PressureGradient.hpp); 1: n0 (Koshizuka & Oka 1996). 0.3 with dummies_in_ppe:
+  /// the dam break's face starts at 0.9 of the small-time solution's acceleration (n0: 0.8),
+  /// and still water's top layer is supported without settling compressed (docs/validation.md,
+  /// "The density floor and the dummies as the defaults").
+  double gradient_density_floor = 0.3;
   /// Dummy neighbours enter the PPE rows with the hydrostatic p_d = p_i + rho g.(r_d - r_i)
   /// instead of being left out, so that a row next to the dummies is exact for a hydrostatic
-  /// field (pressure/LaplacianPpe.cpp). Measured, not the default (docs/validation.md).
-  bool dummies_in_ppe = false;
+  /// field (pressure/LaplacianPpe.cpp). With the floor it holds the 0.025 m still water the
+  /// floor alone lets wander, and halving the step moves the 0.04 m P1 peak 9 % (floor alone:
+  /// 24 points) (docs/validation.md, the same paragraph).
+  bool dummies_in_ppe = true;
   /// alpha of an artificial viscosity nu_a = alpha l0 sqrt(|g| l0) added to the physical one
   /// (it damps the modes of a particle's size); 0: off.
   double artificial_viscosity = 0.2;
