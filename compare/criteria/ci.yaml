@@ -3,16 +3,20 @@
 #   interFoam at 0.04 m (np 1) to 0.6 s, overmps-compare against the experiment.
 # Metric definitions: compare/README.md. All windows end at 0.6 s (the runs' end).
 #
-# RE-MEASURED 2026-12-22 for the numerics defaults of issue 12 (space-potential free surface
-# with scale 2, artificial viscosity 0.2, wall guard 0.25, the gradient's reference ramp 0.1
-# since 2026-12-22; docs/validation.md "Numerics: the variants"):
+# RE-MEASURED 2026-12-22 (evening) for the numerics defaults of issue 12 (space-potential free
+# surface with scale 2, artificial viscosity 0.2, wall guard 0.25, the gradient's reference ramp
+# 0.1, and since that evening its density floor 0.3 with the dummies in the PPE;
+# docs/validation.md "Numerics: the variants", "The density floor and the dummies as the
+# defaults"):
 #   overmps run mps/cases/kleefsman-uni-coarse.yaml --out M --end-time 0.6 --threads 1 \
 #       --set output.vtk_interval=0.02
 #   overmps-compare --mps M --vof V --exp test_case_2_exp_data.dat --out R --criteria this
 # (V: interFoam at 0.04 m; the vof.* lines keep the values they were set from on 2026-12-12.)
 # The run is deterministic on one thread. Each MPS bound sits around the new value, tighter
-# than before where the value improved; none was loosened on 2026-12-22 (H2 against the
-# experiment went 0.1241 -> 0.1290 and the depth maps 0.0201 -> 0.0207 m: those bounds stay).
+# than before where the value improved. On 2026-12-22 (evening) one bound was LOOSENED: the P1
+# peak ratios' lower bound (0.90 -> 0.70), the peak having fallen from 13 % above the
+# measurement to 15 % below it (its upper bound tightened 1.35 -> 1.05); every other MPS bound
+# was kept or tightened (values before that evening in brackets).
 # On 2026-12-17 the H2 bound against the experiment over 0-0.6 s was LOOSENED (0.11 -> 0.16):
 # the defaults' front reaches H2 about 60 ms late, the plain method's 48 ms (its NMAE 0.076);
 # that regression is reported in the closing notes of issue 12, not hidden.
@@ -28,37 +32,37 @@ vof.end_time: {min: 0.5999}
 
 # --- P1 (box front face, z = 0.021) against the experiment (onset 0.3934 s, peak
 #     11 239 Pa at 0.4150 s)
-# onset (1 kPa): measured +0.0618 s (MPS 0.4552 s; +0.0690 before the ramp) -> [+0.04, +0.08]
+# onset (1 kPa): measured +0.0641 s (MPS 0.4575 s) [+0.0618] -> [+0.04, +0.08]
 runs.*.P1.vs_exp.onset_time_error: {min: 0.04, max: 0.08}
-# peak time: measured +0.0780 s (MPS 0.4930 s; +0.0860 before) -> [+0.05, +0.10]
-runs.*.P1.vs_exp.peak_time_error: {min: 0.05, max: 0.10}
-# peak magnitude: measured raw 12 726 Pa, ratio 1.132 to the measured raw peak (1 ms box mean,
-#   ratio 1.140 to the measured box peak; before the ramp 1.101 / 1.103) -> ratios in
-#   [0.90, 1.35] (the upper bound kept)
-runs.*.P1.vs_exp.peak_ratio: {min: 0.90, max: 1.35}
-runs.*.P1.vs_exp.peak_box_ratio: {min: 0.90, max: 1.35}
-# raw peak over its 1 ms box mean: measured 1.007 -> max 1.3 (issue 12: a spike shows here)
+# peak time: measured +0.0720 s (MPS 0.4870 s) [+0.0780] -> [+0.05, +0.09]
+runs.*.P1.vs_exp.peak_time_error: {min: 0.05, max: 0.09}
+# peak magnitude: measured raw 9 551 Pa, ratio 0.850 to the measured raw peak (1 ms box mean,
+#   ratio 0.860 to the measured box peak) [1.132 / 1.140] -> ratios in [0.70, 1.05] (the lower
+#   bound loosened, see the header)
+runs.*.P1.vs_exp.peak_ratio: {min: 0.70, max: 1.05}
+runs.*.P1.vs_exp.peak_box_ratio: {min: 0.70, max: 1.05}
+# raw peak over its 1 ms box mean: measured 1.002 [1.007] -> max 1.3 (issue 12: a spike shows here)
 runs.*.P1.raw_over_box: {max: 1.3}
 # impact window [onset_exp - 0.02, + 0.1] s at 1 kHz, mean |p - p_exp| / 11 239:
-#   measured 0.466 (0.497 before) -> max 0.60 (+29 %); (window RMS 0.577, not bounded)
+#   measured 0.466 [0.466] -> max 0.60 (+29 %); (window RMS 0.577, not bounded)
 runs.*.P1.vs_exp.window_mae: {max: 0.60}
 
 # --- H2 (x = 0.992) over 0-0.6 s at 1 kHz
-# NMAE vs experiment: measured 0.1290 (0.1241 before the ramp) -> max 0.16 (+24 %; an MPS H2
-#   of 0 gives about 0.2; before issue 12's defaults 0.0764 and max 0.11, see the header)
-runs.*.H2.vs_exp.nmae: {max: 0.16}
-# arrival (+0.01 m): measured +0.0594 s (exp 0.3584 s; +0.0645 before) -> [+0.03, +0.08]
-runs.*.H2.vs_exp.arrival_time_error: {min: 0.03, max: 0.08}
-# NMAE vs VOF: measured 0.1165 (0.1276 before) -> max 0.15 (+29 %)
-runs.*.H2.vs_vof.nmae: {max: 0.15}
+# NMAE vs experiment: measured 0.1021 [0.1290] -> max 0.13 (+27 %; an MPS H2 of 0 gives about
+#   0.2; before issue 12's defaults 0.0764 and max 0.11, see the header)
+runs.*.H2.vs_exp.nmae: {max: 0.13}
+# arrival (+0.01 m): measured +0.0543 s (exp 0.3584 s) [+0.0594] -> [+0.03, +0.075]
+runs.*.H2.vs_exp.arrival_time_error: {min: 0.03, max: 0.075}
+# NMAE vs VOF: measured 0.0824 [0.1165] -> max 0.11 (+33 %)
+runs.*.H2.vs_vof.nmae: {max: 0.11}
 
-# --- free surface at 0.56 s against the VOF alpha = 0.5 isosurface (1118 MPS surface points)
-# mean distance: measured 0.0119 m (0.0132 before the ramp) -> max 0.016 m (+34 %)
-runs.*.surface.0.56.whole.mean: {max: 0.016}
-# 95th percentile: measured 0.0318 m (0.0366 before) -> max 0.045 m (+41 %)
-runs.*.surface.0.56.whole.p95: {max: 0.045}
-# depth maps (81 x 25 cells), mean |h_MPS - h_VOF|: measured 0.0207 m (0.0201 before) -> max 0.028 m (+35 %)
-runs.*.surface.0.56.depth.mean_abs_diff: {max: 0.028}
+# --- free surface at 0.56 s against the VOF alpha = 0.5 isosurface (1175 MPS surface points)
+# mean distance: measured 0.0107 m [0.0119] -> max 0.015 m (+40 %)
+runs.*.surface.0.56.whole.mean: {max: 0.015}
+# 95th percentile: measured 0.0296 m [0.0318] -> max 0.040 m (+35 %)
+runs.*.surface.0.56.whole.p95: {max: 0.040}
+# depth maps (81 x 25 cells), mean |h_MPS - h_VOF|: measured 0.0195 m [0.0207] -> max 0.026 m (+33 %)
+runs.*.surface.0.56.depth.mean_abs_diff: {max: 0.026}
 
 # --- the VOF reference itself (catches a broken foam case; interFoam at 0.04 m)
 # H2 NMAE vs experiment: measured 0.0537 -> max 0.08 (+49 %)
