@@ -234,12 +234,15 @@ TEST(Physics, OverlapRegionInStillWaterStaysFull) {
 // it) up with the fine one (l_f / 2): the fine floor then reads rho g h within 1.5 % (measured
 // -0.6 %: 3 408 Pa against 3 430; without the shift -4.2 %, the coarse level's own bias). The
 // offset is the Dirichlet surface's, so the test runs that method (under the default space
-// potential the floor reads +5 % with the shift: it has no offset to undo).
+// potential the floor reads +5 % with the shift: it has no offset to undo). The plain method
+// is the one before issue 12, the gradient over n0 and no dummies in the PPE included (with the
+// density floor and the dummies the Dirichlet surface's offset differs: -1.7 %, measured).
 TEST(Physics, BandPressureShiftLinesTheFineFloorUpWithRhoGH) {
   const auto dir =
       runCase("hydrostatic-overlap-shift", "hydrostatic-overlap.yaml",
               "--end-time 1.0 --set overlap.band_pressure_shift=0.0125 --set numerics.free_surface=dirichlet"
-              " --set numerics.artificial_viscosity=0 --set numerics.wall_distance=0");
+              " --set numerics.artificial_viscosity=0 --set numerics.wall_distance=0"
+              " --set numerics.gradient_density_floor=1 --set numerics.dummies_in_ppe=false");
   ASSERT_FALSE(dir.empty());
   const double rgh = 1000.0 * 9.8 * (0.4 - 0.05);
   EXPECT_NEAR(meanOfLast(readProbes(dir / "probes.csv"), "floor", 0.1), rgh, 0.015 * rgh);
