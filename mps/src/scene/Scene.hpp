@@ -142,9 +142,9 @@ struct Numerics {
   /// The uncorrected gradient divides by max(this n0, min(n_i, n0)) instead of n0, so that a
   /// particle short of neighbours (a free surface) is pushed by the mean of those it has
   /// (pressure/PressureGradient.hpp); 1: n0 (Koshizuka & Oka 1996). 0.3 with dummies_in_ppe:
-  /// the dam break's face starts at 0.9 of the small-time solution's acceleration (n0: 0.8),
-  /// and still water's top layer is supported without settling compressed (docs/validation.md,
-  /// "The density floor and the dummies as the defaults").
+  /// the dam break's face starts within 4 % of the small-time solution's acceleration (n0:
+  /// 0.79-0.88 of it), and still water's top layer is supported without settling compressed
+  /// (docs/validation.md, "The density floor and the dummies as the defaults").
   double gradient_density_floor = 0.3;
   /// Dummy neighbours enter the PPE rows with the hydrostatic p_d = p_i + rho g.(r_d - r_i)
   /// instead of being left out, so that a row next to the dummies is exact for a hydrostatic
