@@ -240,9 +240,7 @@ TEST(Physics, OverlapRegionInStillWaterStaysFull) {
 TEST(Physics, BandPressureShiftLinesTheFineFloorUpWithRhoGH) {
   const auto dir =
       runCase("hydrostatic-overlap-shift", "hydrostatic-overlap.yaml",
-              "--end-time 1.0 --set overlap.band_pressure_shift=0.0125 --set numerics.free_surface=dirichlet"
-              " --set numerics.artificial_viscosity=0 --set numerics.wall_distance=0"
-              " --set numerics.gradient_density_floor=1 --set numerics.dummies_in_ppe=false");
+              "--end-time 1.0 --set overlap.band_pressure_shift=0.0125 " + support::plainMethodSets());
   ASSERT_FALSE(dir.empty());
   const double rgh = 1000.0 * 9.8 * (0.4 - 0.05);
   EXPECT_NEAR(meanOfLast(readProbes(dir / "probes.csv"), "floor", 0.1), rgh, 0.015 * rgh);

@@ -21,9 +21,7 @@ namespace {
 // guard, the gradient over n0, no dummies in the PPE); the default numerics keep the water in
 // the tank and slow through a 0.1 s step, and so does the plain method with the density floor
 // and the dummies (measured 2026-12-22).
-const std::vector<std::string> kPlain{"numerics.free_surface=dirichlet", "numerics.artificial_viscosity=0",
-                                      "numerics.wall_distance=0", "numerics.gradient_density_floor=1",
-                                      "numerics.dummies_in_ppe=false"};
+const std::vector<std::string>& kPlain = support::plainMethodKeys();
 
 Scene scene(const std::string& name) {
   std::vector<std::string> sets = kPlain;

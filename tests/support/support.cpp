@@ -97,4 +97,17 @@ ProbesCsv readProbesCsv(const fs::path& file) {
   return r;
 }
 
+const std::vector<std::string>& plainMethodKeys() {
+  static const std::vector<std::string> keys{"numerics.free_surface=dirichlet", "numerics.artificial_viscosity=0",
+                                             "numerics.wall_distance=0", "numerics.gradient_density_floor=1",
+                                             "numerics.dummies_in_ppe=false"};
+  return keys;
+}
+
+std::string plainMethodSets() {
+  std::string words;
+  for (const auto& k : plainMethodKeys()) words += (words.empty() ? "--set " : " --set ") + k;
+  return words;
+}
+
 }  // namespace support
