@@ -38,6 +38,7 @@ json pressureJson(const TimeSeries& s, const MetricParams& mp) {
           {"peak_box", num(st.peak_box)},
           {"peak_box_time", num(st.peak_box_time)},
           {"raw_over_box", optNum(st.raw_over_box)},
+          {"impulse", optNum(st.impulse)},
           {"t_begin", num(s.tBegin())},
           {"t_end", num(s.tEnd())}};
 }
@@ -49,6 +50,7 @@ json pressureCmpJson(const TimeSeries& s, const TimeSeries& r, const MetricParam
           {"onset_time_error", optNum(c.onset_time_error)},
           {"peak_box_rel_error", num(c.peak_box_rel_error)},
           {"peak_box_ratio", num(c.peak_box_ratio)},
+          {"impulse_ratio", optNum(c.impulse_ratio)},
           {"window_rms_error", optNum(c.window_rms_error)},
           {"window_mae", optNum(c.window_mae)},
           {"window_begin", optNum(c.window_begin)},
@@ -219,6 +221,8 @@ const json& Comparison::compute() {
                  {"window_before", mp.window_before},
                  {"window_after", mp.window_after},
                  {"arrival_rise", mp.arrival_rise},
+                 {"box_width", mp.box_width},
+                 {"impulse_window", mp.impulse_window},
                  {"depth_cell", opt_.depth_cell},
                  {"surface_times", opt_.surface_times}};
   json in;

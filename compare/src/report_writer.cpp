@@ -60,14 +60,16 @@ std::set<std::string> probeNames(const json& m, char c) {
 void pressureTable(std::ostream& o, const json& m, const std::string& p) {
   o << "\n### " << p
     << "\n\n| source | peak [Pa] | 1 ms peak [Pa] | raw / 1 ms | peak time [s] | onset (1 kPa) [s] | "
-       "1 ms peak err vs exp | peak-time err vs exp [s] | window RMS vs exp | peak err vs VOF | "
-       "peak-time err vs VOF [s] | window RMS vs VOF |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "impulse 50 ms [Pa s] | 1 ms peak err vs exp | impulse / exp | peak-time err vs exp [s] | "
+       "window RMS vs exp | peak err vs VOF | peak-time err vs VOF [s] | window RMS vs VOF |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : sources(m, true)) {
     const json& x = get(*s.j, {p.c_str()});
     if (x.is_null()) continue;
     o << "| " << s.label << " | " << f(x["peak"], "%.0f") << " | " << f(get(x, {"peak_box"}), "%.0f") << " | "
       << f(get(x, {"raw_over_box"}), "%.2f") << " | " << f(x["peak_time"], "%.4f") << " | "
-      << f(get(x, {"onset_time"}), "%.4f") << " | " << pct(get(x, {"vs_exp", "peak_box_rel_error"})) << " | "
+      << f(get(x, {"onset_time"}), "%.4f") << " | " << f(get(x, {"impulse"}), "%.0f") << " | "
+      << pct(get(x, {"vs_exp", "peak_box_rel_error"})) << " | " << f(get(x, {"vs_exp", "impulse_ratio"}), "%.2f") << " | "
       << f(get(x, {"vs_exp", "peak_time_error"}), "%+.4f") << " | " << pct(get(x, {"vs_exp", "window_rms_error"}))
       << " | " << pct(get(x, {"vs_vof", "peak_rel_error"})) << " | "
       << f(get(x, {"vs_vof", "peak_time_error"}), "%+.4f") << " | " << pct(get(x, {"vs_vof", "window_rms_error"}))

@@ -58,6 +58,8 @@ PressureStats pressureStats(const TimeSeries& p, const MetricParams& mp) {
       if (!any || b > st.peak_box) st.peak_box = b, st.peak_box_time = p.t[i], any = true;
     }
     if (any && st.peak_box > 0) st.raw_over_box = st.peak / st.peak_box;
+    if (st.onset_time && mp.impulse_window > 0 && *st.onset_time + mp.impulse_window <= p.tEnd() + 1e-12)
+      st.impulse = integralTo(p, I, *st.onset_time + mp.impulse_window) - integralTo(p, I, *st.onset_time);
   }
   return st;
 }
@@ -71,6 +73,7 @@ PressureComparison comparePressure(const TimeSeries& s, const TimeSeries& r, con
   c.peak_box_rel_error = std::abs(ss.peak_box - rs.peak_box) / std::abs(rs.peak_box);
   c.peak_box_ratio = ss.peak_box / rs.peak_box;
   if (ss.onset_time && rs.onset_time) c.onset_time_error = *ss.onset_time - *rs.onset_time;
+  if (ss.impulse && rs.impulse && *rs.impulse != 0) c.impulse_ratio = *ss.impulse / *rs.impulse;
   if (rs.onset_time && !s.empty() && !r.empty()) {
     double w0 = std::max({*rs.onset_time - mp.window_before, s.tBegin(), r.tBegin()});
     double w1 = std::min({*rs.onset_time + mp.window_after, s.tEnd(), r.tEnd()});

@@ -15,6 +15,7 @@ struct MetricParams {
   double window_after = 0.10;   ///< ... and ends this long after it [s]
   double arrival_rise = 0.01;   ///< height arrival: first rise above initial + this [m]
   double box_width = 1e-3;      ///< pressure box mean: the sensor's sampling interval [s]
+  double impulse_window = 0.05; ///< pressure impulse: over this long from the signal's own onset [s]
 };
 
 /// Pressure signal on its own.
@@ -26,11 +27,16 @@ struct MetricParams {
 ///               w = box_width (1 ms: what a 1 kHz sensor reports); peak_box_time = its t_i
 ///  raw_over_box = peak / peak_box: near 1 for a resolved load, large for a spike of a step
 ///               or two (a filter that hides a spike is not a fix: the ratio shows it)
+///  impulse    = int_{onset}^{onset + impulse_window} p dt of the linearly interpolated signal,
+///               from its own onset: the strength of the impact whatever its lag and however
+///               it is spread over the window (a 1 ms spike and a sustained load of the same
+///               peak differ here); empty without an onset or if the window leaves the signal
 struct PressureStats {
   double peak = 0, peak_time = 0;
   std::optional<double> onset_time;
   double peak_box = 0, peak_box_time = 0;
   std::optional<double> raw_over_box;
+  std::optional<double> impulse;
 };
 
 /// The box mean of s over [t - w/2, t + w/2] (linear interpolation; NaN where the window
@@ -49,9 +55,11 @@ PressureStats pressureStats(const TimeSeries& p, const MetricParams& mp = {});
 ///  window_mae       = mean_k |s(t_k) - r(t_k)| / |peak_r|
 ///  (window metrics empty if the reference has no onset or W holds no clock sample)
 ///  peak_box_rel_error, peak_box_ratio: the same for the 1 ms box-mean peaks
+///  impulse_ratio   = impulse_s / impulse_r (each from its own onset; empty if either is)
 struct PressureComparison {
   double peak_rel_error = 0, peak_ratio = 0, peak_time_error = 0;
   double peak_box_rel_error = 0, peak_box_ratio = 0;
+  std::optional<double> impulse_ratio;
   std::optional<double> onset_time_error;
   std::optional<double> window_rms_error, window_mae;
   std::optional<double> window_begin, window_end;

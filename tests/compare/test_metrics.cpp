@@ -65,6 +65,34 @@ TEST(PressureMetrics, BoxMeanKeepsAResolvedPeakAndExposesASpike) {
   EXPECT_TRUE(std::isnan(boxMean(constant(5.0, 0.0, 1.0, 1e-3), 0.0, 1e-3)));
 }
 
+// The impulse over 50 ms from the signal's own onset: a held load gives p x 50 ms wherever it
+// starts (a lag does not change it), a spike of the same peak almost nothing, and a run that
+// ends inside the window none.
+TEST(PressureMetrics, ImpulseMeasuresTheHeldLoadFromItsOwnOnset) {
+  auto step = [](double t0, double end) {
+    TimeSeries s;
+    for (int k = 0; k * 1e-4 <= end + 1e-12; ++k) s.push(k * 1e-4, k * 1e-4 >= t0 - 1e-12 ? 8000.0 : 0.0);
+    return s;
+  };
+  const auto held = pressureStats(step(0.40, 1.0));
+  ASSERT_TRUE(held.impulse.has_value());
+  // the ramp from the sample before t0 puts the 1 kPa crossing 7/8 of a sample before t0; the
+  // window's first 7/8 sample holds the ramp's mean 4500 Pa instead of 8000
+  EXPECT_NEAR(*held.impulse, 8000.0 * 0.05 - (8000.0 - 4500.0) * 0.875e-4, 1e-6);
+  const auto late = comparePressure(step(0.43, 1.0), step(0.40, 1.0));
+  ASSERT_TRUE(late.impulse_ratio.has_value());
+  EXPECT_NEAR(*late.impulse_ratio, 1.0, 1e-9);
+  EXPECT_NEAR(*late.onset_time_error, 0.03, 1e-9);
+  TimeSeries spike = constant(0.0, 0.0, 1.0, 1e-4);
+  spike.v[4000] = 8000.0;  // one sample at 0.4 s: same peak, a triangle of 0.8 Pa s
+  const auto sp = comparePressure(spike, step(0.40, 1.0));
+  ASSERT_TRUE(sp.impulse_ratio.has_value());
+  EXPECT_LT(*sp.impulse_ratio, 0.01);
+  EXPECT_NEAR(sp.peak_ratio, 1.0, 1e-12);
+  EXPECT_FALSE(pressureStats(step(0.40, 0.44)).impulse.has_value());
+  EXPECT_FALSE(pressureStats(constant(500.0, 0.0, 1.0, 1e-3)).impulse.has_value());
+}
+
 TEST(PressureMetrics, ShiftGivesTimeErrorEqualToShiftAndScaleGivesPeakError) {
   auto ref = pulse(10000.0, 0.40, 0.01);
   // same sampling grid shifted: build from the analytic form so both peak exactly on samples
