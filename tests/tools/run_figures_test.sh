@@ -17,7 +17,7 @@ def write(name, scale, shift, dh, wall, history, q=0.0):
     os.makedirs(d)
     with open(os.path.join(d, 'probes.csv'), 'w') as f:
         f.write('time,P,H,Q\n')
-        for k in range(0, 10001):
+        for k in range(0, 20001):
             t = k * 1e-5
             x = t - 0.05 - shift  # a triangle 0.4 ms at the base, peak 10 kPa at 0.05 s
             p = scale * 1e4 * max(0.0, 1 - abs(x) / 2e-4)
@@ -38,6 +38,9 @@ line=$(grep -F '| run | ' "$tmp/out.md" | grep -v 'peak' || true)
 check() { grep -F -- "$2" <<<"$line" >/dev/null && ok "$1" || bad "$1: '$2' not in: $line"; }
 check "the 1 ms peak 10 % over the reference's" "(+10.0%)"
 check "the onset 5 ms after the reference's" "(+5.0 ms)"
+# each impulse from its own first sample over 1 kPa: the reference's triangle (2 Pa s) less the
+# 0.0225 Pa s before x = -0.17 ms, the run's (2.2 Pa s) less 0.011 before x = -0.18 ms
+check "the impulse over 50 ms from each one's onset" "| 2 (+10.7%) |"
 check "the height 5 % of the largest height off" "| 5.00% |"
 check "the drift counted from 200 fine particles" "| 3.0% |"
 check "the wall time against the reference's" "(0.25)"
