@@ -46,6 +46,10 @@ runs.*.P1.raw_over_box: {max: 1.3}
 # impact window [onset_exp - 0.02, + 0.1] s at 1 kHz, mean |p - p_exp| / 11 239:
 #   measured 0.466 [0.466] -> max 0.60 (+29 %); (window RMS 0.577, not bounded)
 runs.*.P1.vs_exp.window_mae: {max: 0.60}
+# impulse over the 50 ms from each signal's own onset (the impact's strength whatever its lag;
+#   added 2026-12-22, late): measured 289 Pa s against the measurement's 427, ratio 0.676
+#   -> [0.55, 0.80] (a 1 ms peak within 15 % can hide an impact 40 % too weak: issue 12's note)
+runs.*.P1.vs_exp.impulse_ratio: {min: 0.55, max: 0.80}
 
 # --- H2 (x = 0.992) over 0-0.6 s at 1 kHz
 # NMAE vs experiment: measured 0.1021 [0.1290] -> max 0.13 (+27 %; an MPS H2 of 0 gives about
@@ -71,3 +75,5 @@ vof.H2.vs_exp.nmae: {max: 0.08}
 vof.P1.vs_exp.peak_rel_error: {max: 0.40}
 # P1 onset: measured +0.0109 s -> [-0.02, +0.04]
 vof.P1.vs_exp.onset_time_error: {min: -0.02, max: 0.04}
+# impulse ratio (added 2026-12-22, late): measured 0.726 (310 Pa s) -> [0.60, 0.85]
+vof.P1.vs_exp.impulse_ratio: {min: 0.60, max: 0.85}
