@@ -69,9 +69,9 @@ void pressureTable(std::ostream& o, const json& m, const std::string& p) {
     o << "| " << s.label << " | " << f(x["peak"], "%.0f") << " | " << f(get(x, {"peak_box"}), "%.0f") << " | "
       << f(get(x, {"raw_over_box"}), "%.2f") << " | " << f(x["peak_time"], "%.4f") << " | "
       << f(get(x, {"onset_time"}), "%.4f") << " | " << f(get(x, {"impulse"}), "%.0f") << " | "
-      << pct(get(x, {"vs_exp", "peak_box_rel_error"})) << " | " << f(get(x, {"vs_exp", "impulse_ratio"}), "%.2f") << " | "
-      << f(get(x, {"vs_exp", "peak_time_error"}), "%+.4f") << " | " << pct(get(x, {"vs_exp", "window_rms_error"}))
-      << " | " << pct(get(x, {"vs_vof", "peak_rel_error"})) << " | "
+      << pct(get(x, {"vs_exp", "peak_box_rel_error"})) << " | " << f(get(x, {"vs_exp", "impulse_ratio"}), "%.2f")
+      << " | " << f(get(x, {"vs_exp", "peak_time_error"}), "%+.4f") << " | "
+      << pct(get(x, {"vs_exp", "window_rms_error"})) << " | " << pct(get(x, {"vs_vof", "peak_rel_error"})) << " | "
       << f(get(x, {"vs_vof", "peak_time_error"}), "%+.4f") << " | " << pct(get(x, {"vs_vof", "window_rms_error"}))
       << " |\n";
   }

@@ -9,13 +9,13 @@
 namespace overmps::compare {
 
 struct MetricParams {
-  double clock_dt = 1e-3;       ///< common clock period [s]
-  double onset_level = 1000.0;  ///< pressure onset threshold [Pa]
-  double window_before = 0.02;  ///< impact window starts this long before the reference onset
-  double window_after = 0.10;   ///< ... and ends this long after it [s]
-  double arrival_rise = 0.01;   ///< height arrival: first rise above initial + this [m]
-  double box_width = 1e-3;      ///< pressure box mean: the sensor's sampling interval [s]
-  double impulse_window = 0.05; ///< pressure impulse: over this long from the signal's own onset [s]
+  double clock_dt = 1e-3;        ///< common clock period [s]
+  double onset_level = 1000.0;   ///< pressure onset threshold [Pa]
+  double window_before = 0.02;   ///< impact window starts this long before the reference onset
+  double window_after = 0.10;    ///< ... and ends this long after it [s]
+  double arrival_rise = 0.01;    ///< height arrival: first rise above initial + this [m]
+  double box_width = 1e-3;       ///< pressure box mean: the sensor's sampling interval [s]
+  double impulse_window = 0.05;  ///< pressure impulse: over this long from the signal's own onset [s]
 };
 
 /// Pressure signal on its own.

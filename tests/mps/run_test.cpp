@@ -238,9 +238,8 @@ TEST(Physics, OverlapRegionInStillWaterStaysFull) {
 // is the one before issue 12, the gradient over n0 and no dummies in the PPE included (with the
 // density floor and the dummies the Dirichlet surface's offset differs: -1.7 %, measured).
 TEST(Physics, BandPressureShiftLinesTheFineFloorUpWithRhoGH) {
-  const auto dir =
-      runCase("hydrostatic-overlap-shift", "hydrostatic-overlap.yaml",
-              "--end-time 1.0 --set overlap.band_pressure_shift=0.0125 " + support::plainMethodSets());
+  const auto dir = runCase("hydrostatic-overlap-shift", "hydrostatic-overlap.yaml",
+                           "--end-time 1.0 --set overlap.band_pressure_shift=0.0125 " + support::plainMethodSets());
   ASSERT_FALSE(dir.empty());
   const double rgh = 1000.0 * 9.8 * (0.4 - 0.05);
   EXPECT_NEAR(meanOfLast(readProbes(dir / "probes.csv"), "floor", 0.1), rgh, 0.015 * rgh);
