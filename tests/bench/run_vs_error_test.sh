@@ -46,7 +46,7 @@ cat >"$d/fake.json" <<'JSON'
   "elem_steps_per_s": 450000.0, "ppe": {"mean": 80.0, "max": 120}, "peak_tree_rss_kb": 512000,
   "load_before": [1, 1, 1], "load_after": [2, 2, 2], "load_during": {"mean": 2, "max": 2},
   "errors": {"p1_peak": 20000.0, "p1_peak_rel_error": 0.78, "p1_peak_signed_error": 0.78,
-             "p1_peak_time": 0.44, "p1_peak_time_error": 0.025, "h2_nmae": 0.10}},
+             "p1_peak_time": 0.44, "p1_peak_time_error": 0.025, "p1_impulse_error": -0.4, "h2_nmae": 0.10}},
  {"name": "ovl-0.04+0.02-small", "kind": "ovl", "h": 0.04, "fine": 0.02, "region": "small",
   "status": "ok", "solver_wall_s": 100.0, "wall_s": 105.0, "cpu_s": 200, "count": 60000, "count_fine_max": 25000,
   "steps": 1000, "substeps_fine": 2100,
@@ -71,7 +71,7 @@ expect "$d/tab.txt" "uniform 0.02: 450 k particle-steps/s on 2 threads  [target 
 grep -q "at 0.04 m" "$d/tab.txt" && bad "a VOF run without its uniform MPS twin got a ratio"
 [ -f "$d/fake.md" ] || bad "no fake.md"
 want="| uni-0.02 | 176 562 | 1000 | 400.0 | 410.0 | 800.0 | 500 | 450 k | 80.0 (120) | 20000 (0.440) | "
-expect "$d/fake.md" "${want}+78.0 % | +25 | 10.0 % | 1.0 → 2.0 (2.0) | ok |"
+expect "$d/fake.md" "${want}+78.0 % | -40.0 % | +25 | 10.0 % | 1.0 → 2.0 (2.0) | ok |"
 expect "$d/fake.md" "| ovl-0.04+0.02-small | 60 000 (fine ≤ 25 000) | 1000 (+2100 fine) |"
 # the plots are overmps-compare's (compare-all; its Pareto front: tests/compare, Plotter.*):
 # a results file without compare-all says there is none, and the bench draws none of its own
