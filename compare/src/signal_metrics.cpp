@@ -49,8 +49,9 @@ PressureStats pressureStats(const TimeSeries& p, const MetricParams& mp) {
   st.peak = m.value;
   st.peak_time = m.time;
   st.onset_time = firstCrossing(p, mp.onset_level);
-  if (p.size() >= 2 && mp.box_width > 0) {
-    const auto I = runningIntegral(p);
+  if (p.size() < 2) return st;
+  const auto I = runningIntegral(p);
+  if (mp.box_width > 0) {
     bool any = false;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double b = boxMeanOf(p, I, p.t[i], mp.box_width);
@@ -58,9 +59,9 @@ PressureStats pressureStats(const TimeSeries& p, const MetricParams& mp) {
       if (!any || b > st.peak_box) st.peak_box = b, st.peak_box_time = p.t[i], any = true;
     }
     if (any && st.peak_box > 0) st.raw_over_box = st.peak / st.peak_box;
-    if (st.onset_time && mp.impulse_window > 0 && *st.onset_time + mp.impulse_window <= p.tEnd() + 1e-12)
-      st.impulse = integralTo(p, I, *st.onset_time + mp.impulse_window) - integralTo(p, I, *st.onset_time);
   }
+  if (st.onset_time && mp.impulse_window > 0 && *st.onset_time + mp.impulse_window <= p.tEnd() + 1e-12)
+    st.impulse = integralTo(p, I, *st.onset_time + mp.impulse_window) - integralTo(p, I, *st.onset_time);
   return st;
 }
 
