@@ -13,6 +13,7 @@ Exchange::Exchange(const Scene& scene, const ImaginaryCells& cells, const Level&
       coarse_(coarse),
       clearance_(scene.overlap->birth_clearance),
       flux_(scene.overlap->exchange == OverlapExchange::Flux),
+      band_cells_(scene.overlap->exchange_cells == ExchangeCells::Band),
       ratio_(std::pow(scene.spacing / scene.overlap->spacing, 3)),
       owed_(cells.faces().size() + 1, 0.0),
       total_(owed_.size()),
@@ -116,7 +117,8 @@ int Exchange::birth(Level& fine, double dt) {
     order.clear(), inner.clear();
     for (std::size_t k = 0; k < cells_.size(); ++k)
       if (std::size_t(cells_.face(k)) == f && !occupied[k]) {
-        if (cells_.outer(k) ? cells_.chi(k) > 0 : cells_.covered(k)) (cells_.outer(k) ? order : inner).push_back(k);
+        if (cells_.outer(k) || band_cells_ ? cells_.chi(k) > 0 : cells_.covered(k))
+          (cells_.outer(k) ? order : inner).push_back(k);
       }
     std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return inflow_[a] > inflow_[b]; });
     // What the inflow cells cannot take (a sparse coarse front covers few of them) goes into
@@ -150,7 +152,8 @@ int Exchange::removal(Level& fine) {
   }
   if (flux_) {
     // The fine level holds more than the coarse flux through F brought: the particles in F's
-    // covered inflow cells nearest to F go first (they move with the coarse flow there).
+    // band go, nearest to F first (exchange_cells: inflow, only those in F's covered inflow
+    // cells, which a thin coarse layer leaving through F does not cover).
     const auto& faces = cells_.faces();
     std::vector<std::pair<double, std::size_t>> near;
     for (std::size_t f = 0; f < faces.size(); ++f) {
@@ -159,9 +162,8 @@ int Exchange::removal(Level& fine) {
       for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.kind[i] != Kind::Fluid || out[i]) continue;
         const auto c = cells_.cellOf(p.pos[i]);
-        if (c < 0 || std::size_t(cells_.face(std::size_t(c))) != f || !cells_.outer(std::size_t(c)) ||
-            !cells_.covered(std::size_t(c)))
-          continue;
+        if (c < 0 || std::size_t(cells_.face(std::size_t(c))) != f) continue;
+        if (!band_cells_ && !(cells_.outer(std::size_t(c)) && cells_.covered(std::size_t(c)))) continue;
         near.emplace_back(std::abs(p.pos[i][faces[f].axis] - faces[f].at), i);
       }
       std::sort(near.begin(), near.end());

@@ -32,14 +32,17 @@ struct FaceFlux {
 /// while B_F >= 1/2, F's inflow cells with any coarse cover (chi > 0) get a particle, the cell
 /// with the most coarse inflow since its last birth first (a_k += chi_k max(0, -u_k.n_F)
 /// dt / l_f per sub-step, n_F the outward normal; 1 taken at a birth), then the holes of the
-/// covered band behind them, nearest to F first; a cell takes one when it holds no fine fluid
-/// particle and none is within birth_clearance l_f of its centre. After the sub-step, the fine
-/// particles beyond a truncated face or through a wall (past the fine wall layers) are
-/// removed and, while B_F <= -1/2, the fine particles in F's covered inflow cells nearest to F
-/// as well. So the fine water follows the coarse water that crossed each face, to within the
-/// particles owed. (The method before, births in every empty covered inflow cell, bore 22 %
-/// too many through the inflow face of the dam break and removed the fine particles pushed
-/// into a wall: docs/validation.md, "Overlapping MPS".)
+/// band behind them with any coarse cover, nearest to F first; a cell takes one when it holds
+/// no fine fluid particle and none is within birth_clearance l_f of its centre. After the
+/// sub-step, the fine particles beyond a truncated face or through a wall (past the fine wall
+/// layers) are removed and, while B_F <= -1/2, the fine particles in F's band nearest to F as
+/// well. (overlap.exchange_cells: inflow, the method before, bore into the holes only where
+/// covered, chi > chi_0, and removed only from covered inflow cells: a thin coarse layer
+/// leaving through F covers neither, and its water stayed owed.) So the fine water follows the
+/// coarse water that crossed each face, to within the particles owed. (exchange: cells,
+/// births in every empty covered inflow cell, bore 22 % too many through the inflow face of
+/// the dam break and removed the fine particles pushed into a wall: docs/validation.md,
+/// "Overlapping MPS".)
 /// overlap.crossing: cube books a coarse particle's water as its cube (edge l_c) crosses F
 /// instead of all at once when its centre does: each coarse step adds (l_c/l_f)^3 times the
 /// change of ImaginaryCells::insideFraction(x, l_c) to the books of the face that cuts the cube
@@ -81,7 +84,8 @@ class Exchange {
   const Level& coarse_;
   double clearance_;
   bool flux_;
-  double ratio_;  // (l_c / l_f)^3
+  bool band_cells_;  // overlap.exchange_cells: band
+  double ratio_;     // (l_c / l_f)^3
   std::vector<double> owed_;
   std::vector<FaceFlux> total_, interval_;
   std::vector<double> inflow_;   // a_k per imaginary cell

@@ -31,6 +31,7 @@ enum class VirtualNeighbour { Cell, Centroid };              ///< overlap.virtua
 enum class Band { Buffer, Paper };                           ///< overlap.band
 enum class OverlapExchange { Flux, Cells };                  ///< overlap.exchange
 enum class OverlapCrossing { Centre, Cube };                 ///< overlap.crossing
+enum class ExchangeCells { Band, Inflow };                   ///< overlap.exchange_cells
 enum class VtkPrecision { Float32, Float64 };                ///< output.vtk_precision
 
 /// Bits of output.vtk_fields, the point arrays of a .vtu frame (bit i: the table's i-th word).
@@ -216,6 +217,13 @@ struct Overlap {
   /// centres, a sheet is owed at once and the fine level lags it by the time its own sheets
   /// take to clear the inflow cells (docs/validation.md, "The fine water's books").
   OverlapCrossing crossing = OverlapCrossing::Cube;
+  /// Where exchange: flux bears and takes back what a face owes: "band" (births in its inflow
+  /// cells, then the holes of its band, wherever the coarse level has any cover, chi > 0;
+  /// removals of any fine particle in its band, nearest to the face first) or "inflow" (the
+  /// method before: holes only where covered, chi > chi_0, removals only in covered inflow
+  /// cells; a thin coarse layer leaving through a face covers none, and the water it owed
+  /// stayed owed: docs/validation.md, "The fine water's books").
+  ExchangeCells exchange_cells = ExchangeCells::Band;
   /// Time-step cap of the fine level; 0: time.max_dt scaled by spacing / resolution.spacing
   /// (the stable step of a level shrinks with its spacing: README, "Still water").
   double max_dt = 0;

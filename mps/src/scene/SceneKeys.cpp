@@ -198,6 +198,9 @@ std::vector<SceneKey> makeTable() {
        "births and removals balance the coarse flux through each face; a birth in every empty covered inflow cell"},
       {"overlap.crossing", SCENE_CHOICE(overlap->crossing, "centre", "cube"), any(), "",
        "a coarse particle's water is booked when its centre crosses a face; as its cube crosses it"},
+      {"overlap.exchange_cells", SCENE_CHOICE(overlap->exchange_cells, "band", "inflow"), any(), "",
+       "where a face's owed water is born and taken back (exchange flux): in its band where the coarse level "
+       "has any cover, removals anywhere in it; holes only where covered, removals in covered inflow cells"},
       {"overlap.max_dt", SCENE_FIELD(overlap->max_dt), nonNegative(), "s",
        "the fine level's step cap; 0: time.max_dt scaled by the spacing ratio"},
       {"overlap.band_pressure_shift", SCENE_FIELD(overlap->band_pressure_shift), closed(-1, 1), "m",
