@@ -277,20 +277,31 @@ TEST(Physics, OverlapOverTheWholeTankIsTheUniformFineRun) {
   EXPECT_GT(a.at("column").back(), 0.1);
 }
 
-// The dam break through the region (issue 5): fine particles are born on the inflow side;
-// counts and the volume drift are logged and bounded. (Under issue 12's defaults no fine water
-// leaves the region by 0.6 s, so no removal is asked for: the removals counted before were
-// fine particles deleted in the walls, issue 13.)
+// The dam break through the region (issues 5 and 13): the region overlap.around builds
+// around P1 and H2 (x 0.58-1.24 m), to 1 s. Fine particles are born where the front comes in
+// (x = 1.24) and taken back where the water leaves (behind the box, x = 0.58, and the sides);
+// the fine water follows the coarse water through each face. Under exchange_cells: inflow
+// (removals only from covered inflow cells) the thin layer leaving through x = 0.58 after
+// 0.87 s covers none, and its water stays owed: -0.0019 m3 there and a drift of +2.9 % at 1 s
+// (measured; band: -0.00003 m3, largest |drift| 0.86 %, docs/validation.md "The fine water's
+// books").
 TEST(Physics, OverlapDamBreakBirthsAndRemovals) {
-  const auto dir = runCase("dambreak-overlap", "kleefsman-opt.yaml", "--end-time 0.6 --set output.vtk_interval=0");
+  const auto dir = runCase("dambreak-overlap", "kleefsman-uni-coarse.yaml",
+                           "--end-time 1 --set output.vtk_interval=0 --set overlap.spacing=0.02"
+                           " --set 'overlap.around=[P1, H2]' --set overlap.margin=6");
   ASSERT_FALSE(dir.empty());
   const auto info = nlohmann::json::parse(slurp(dir / "run.json"));
   const auto& o = info["overlap"];
-  EXPECT_GT(o["births"].get<long>(), 1000);
+  EXPECT_GT(o["births"].get<long>(), 5000);    // measured 12 120
+  EXPECT_GT(o["removals"].get<long>(), 2000);  // measured 5 487
   // Bounded: never more fine water than the whole column holds at the fine spacing.
   const double column = 1.228 * 1.0 * 0.55 / std::pow(0.02, 3);
   EXPECT_LT(o["fine_particles"]["fluid_max"].get<double>(), column);
-  EXPECT_GT(o["fine_particles"]["fluid_max"].get<double>(), 0.05 * column);  // measured 0.11
   EXPECT_LT(o["volume_drift"]["max_abs"].get<double>(), OVERLAP_DRIFT_BOUND);
-  EXPECT_FALSE(o["history"].empty());
+  ASSERT_FALSE(o["history"].empty());
+  const auto& behind = o["sides"].at(0);  // x = 0.58, the face the water leaves by
+  ASSERT_EQ(behind["name"].get<std::string>().substr(0, 8), "x = 0.58");
+  const double through = behind["coarse_in"].get<double>() + behind["coarse_out"].get<double>();
+  EXPECT_GT(behind["coarse_out"].get<double>(), 0.002);  // measured 0.0037 m3
+  EXPECT_LT(std::abs(behind["owed"].get<double>()), 0.1 * through) << "m3 owed at x = 0.58";
 }
