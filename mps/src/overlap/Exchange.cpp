@@ -117,8 +117,8 @@ int Exchange::birth(Level& fine, double dt) {
     order.clear(), inner.clear();
     for (std::size_t k = 0; k < cells_.size(); ++k)
       if (std::size_t(cells_.face(k)) == f && !occupied[k]) {
-        if (cells_.outer(k) || band_cells_ ? cells_.chi(k) > 0 : cells_.covered(k))
-          (cells_.outer(k) ? order : inner).push_back(k);
+        const bool anyCover = cells_.outer(k) || band_cells_;  // else only covered band holes
+        if (anyCover ? cells_.chi(k) > 0 : cells_.covered(k)) (cells_.outer(k) ? order : inner).push_back(k);
       }
     std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return inflow_[a] > inflow_[b]; });
     // What the inflow cells cannot take (a sparse coarse front covers few of them) goes into
@@ -162,8 +162,9 @@ int Exchange::removal(Level& fine) {
       for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.kind[i] != Kind::Fluid || out[i]) continue;
         const auto c = cells_.cellOf(p.pos[i]);
-        if (c < 0 || std::size_t(cells_.face(std::size_t(c))) != f) continue;
-        if (!band_cells_ && !(cells_.outer(std::size_t(c)) && cells_.covered(std::size_t(c)))) continue;
+        if (c < 0) continue;
+        const auto k = std::size_t(c);
+        if (std::size_t(cells_.face(k)) != f || (!band_cells_ && !(cells_.outer(k) && cells_.covered(k)))) continue;
         near.emplace_back(std::abs(p.pos[i][faces[f].axis] - faces[f].at), i);
       }
       std::sort(near.begin(), near.end());
