@@ -12,6 +12,7 @@ add_library(overmps_compare_lib STATIC
   src/experiment_reader.cpp
   src/signal_metrics.cpp
   src/surface_distance.cpp
+  src/particle_surface.cpp
   src/depth_map.cpp
   src/json_path.cpp
   src/criteria.cpp

@@ -11,6 +11,7 @@
 #include "experiment_reader.hpp"
 #include "gnuplot_plotter.hpp"
 #include "input_error.hpp"
+#include "particle_surface.hpp"
 #include "probes_csv_reader.hpp"
 #include "sha256.hpp"
 #include "surface_distance.hpp"
@@ -107,18 +108,23 @@ json probeBlock(const std::map<std::string, TimeSeries>& sig, const std::map<std
   return out;
 }
 
-DepthGrid gridFor(const RunInfo& info, double cell) {
-  DepthGrid g;
-  g.cell = cell;
+std::optional<Box> tankOf(const RunInfo& info) {
   const auto& j = info.raw;
   if (j.contains("scene") && j["scene"].is_object() && j["scene"].contains("geometry") &&
       j["scene"]["geometry"].is_object() && j["scene"]["geometry"].contains("tank"))
-    if (auto b = boxFromJson(j["scene"]["geometry"]["tank"])) {
-      g.x0 = b->min[0];
-      g.y0 = b->min[1];
-      g.x1 = b->max[0];
-      g.y1 = b->max[1];
-    }
+    return boxFromJson(j["scene"]["geometry"]["tank"]);
+  return std::nullopt;
+}
+
+DepthGrid gridFor(const RunInfo& info, double cell) {
+  DepthGrid g;
+  g.cell = cell;
+  if (auto b = tankOf(info)) {
+    g.x0 = b->min[0];
+    g.y0 = b->min[1];
+    g.x1 = b->max[0];
+    g.y1 = b->max[1];
+  }
   return g;
 }
 
@@ -288,6 +294,71 @@ const json& Comparison::compute() {
   return metrics_;
 }
 
+ParticleFrame Comparison::readRunFrame(const MpsRun& run, const PvdEntry& frame) const {
+  // A run that wrote fluid only (scene output.vtk_types) may have left out the type array.
+  const json& types = run.info.raw.contains("scene")
+                          ? run.info.raw["scene"].value("output", json::object()).value("vtk_types", json())
+                          : json();
+  return readVtu(frame.file, types == json::array({"fluid"}));
+}
+
+json Comparison::referenceGap(const MpsRun& run, const ParticleFrame& f, const Box& region, const MpsRun& owner,
+                              double t) {
+  // The reference: the first run without a region whose spacing is the region's fine spacing.
+  const auto fine = owner.info.overlap_spacing;
+  if (!fine) return nullptr;
+  const MpsRun* ref = nullptr;
+  for (const auto& o : runs_)
+    if (!ref && !o.info.overlap_region && o.info.spacing && std::abs(*o.info.spacing - *fine) < 1e-9 * *fine) ref = &o;
+  if (!ref || ref == &run) return nullptr;
+  json j;
+  j["reference"] = ref->label;
+  if (ref->frames.empty()) {
+    j["note"] = "the reference run has no particles.pvd";
+    return j;
+  }
+  const auto& rf = nearestFrame(ref->frames, t);
+  j["reference_frame_time"] = rf.time;
+  auto& cached = ref_frames_[rf.file.string()];
+  if (!cached) cached = std::make_shared<ParticleFrame>(readRunFrame(*ref, rf));
+  // This run's side: its fine level where it has one, else all its fluid.
+  const bool fine_here = &owner == &run && std::any_of(f.level.begin(), f.level.end(), [](int l) { return l == 1; });
+  ParticleSurfaceInput a, b;
+  a.spacing = fine_here ? *fine : run.info.spacing.value_or(*fine);
+  b.spacing = *fine;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f.type[i] != 0 || (fine_here && f.level[i] != 1)) continue;
+    a.fluid.push_back(f.position[i]);
+    if (f.free_surface[i] == 1) a.free_surface.push_back(f.position[i]);
+  }
+  for (std::size_t i = 0; i < cached->size(); ++i) {
+    if (cached->type[i] != 0) continue;
+    b.fluid.push_back(cached->position[i]);
+    if (cached->free_surface[i] == 1) b.free_surface.push_back(cached->position[i]);
+  }
+  // Counted inside the region less four fine spacings (two kernel radii, deeper than the
+  // band) on each face that is not a tank wall: there the fine water is cut, not free.
+  Box keep = region;
+  const auto tank = tankOf(owner.info);
+  const double m = 4 * *fine;
+  for (int ax = 0; ax < 3; ++ax) {
+    if (!tank || region.min[ax] > tank->min[ax] + 1e-9) keep.min[ax] += m;
+    if (!tank || region.max[ax] < tank->max[ax] - 1e-9) keep.max[ax] -= m;
+  }
+  j["counted_in"] = {{"min", keep.min}, {"max", keep.max}};
+  j["spacing"] = a.spacing;
+  j["reference_spacing"] = b.spacing;
+  if (keep.min[0] >= keep.max[0] || keep.min[1] >= keep.max[1] || keep.min[2] >= keep.max[2]) {
+    j["note"] = "the region is too small to count in";
+    return j;
+  }
+  const SurfaceGap g = surfaceGap(a, b, keep, Solids{tank, owner.info.obstacles});
+  j["run_to_reference"] = distJson(g.a_to_b);
+  j["reference_to_run"] = distJson(g.b_to_a);
+  j["both"] = distJson(g.both);
+  return j;
+}
+
 void Comparison::surfaceMetrics(MpsRun& run, json& out) {
   for (double t : opt_.surface_times) {
     json j;
@@ -300,22 +371,23 @@ void Comparison::surfaceMetrics(MpsRun& run, json& out) {
     const auto& fr = nearestFrame(run.frames, t);
     j["frame_time"] = fr.time;
     j["frame_file"] = fs::relative(fr.file, run.dir).string();
-    // A run that wrote fluid only (scene output.vtk_types) may have left out the type array.
-    const json& types = run.info.raw.contains("scene")
-                            ? run.info.raw["scene"].value("output", json::object()).value("vtk_types", json())
-                            : json();
-    ParticleFrame f = readVtu(fr.file, types == json::array({"fluid"}));
+    ParticleFrame f = readRunFrame(run, fr);
     const Box* own = run.info.overlap_region ? &*run.info.overlap_region : nullptr;
     // A run without a region (a uniform run beside an overlapping one) is read over the first
     // other run's region too, so that the two can be compared on the same part of the surface.
     const Box* ov = own;
+    const MpsRun* owner = own ? &run : nullptr;
     std::string region_of;
     for (const auto& o : runs_)
-      if (!ov && o.info.overlap_region) ov = &*o.info.overlap_region, region_of = o.label;
+      if (!ov && o.info.overlap_region) ov = &*o.info.overlap_region, region_of = o.label, owner = &o;
     auto mask = compositeFluidMask(f, own);
     std::size_t nfs = 0;
     for (std::size_t i = 0; i < f.size(); ++i) nfs += mask[i] && f.free_surface[i] == 1;
     j["free_surface_particles"] = nfs;
+    if (ov) {
+      json g = referenceGap(run, f, *ov, *owner, t);
+      if (!g.is_null()) j["vs_reference"] = g;
+    }
 
     const std::pair<double, fs::path>* vs = vof_ ? nearestSurface(*vof_, t) : nullptr;
     if (!vs) {

@@ -79,6 +79,11 @@ class Comparison {
 
  private:
   void surfaceMetrics(MpsRun& run, nlohmann::json& out);
+  ParticleFrame readRunFrame(const MpsRun& run, const PvdEntry& frame) const;
+  /// `vs_reference` of a surface time: the distance between this run's free surface (its fine
+  /// level's) and the uniform fine run's inside `region` (particleSurface, surfaceGap).
+  nlohmann::json referenceGap(const MpsRun& run, const ParticleFrame& f, const Box& region, const MpsRun& owner,
+                              double t);
   CompareOptions opt_;
   std::vector<MpsRun> runs_;
   std::optional<VofCase> vof_;
@@ -96,7 +101,8 @@ class Comparison {
     vtkSmartPointer<vtkPolyData> pd;
     std::shared_ptr<SurfaceDistance> dist;
   };
-  std::map<std::string, VofSurf> surf_cache_;  ///< per isosurface file
+  std::map<std::string, VofSurf> surf_cache_;                         ///< per isosurface file
+  std::map<std::string, std::shared_ptr<ParticleFrame>> ref_frames_;  ///< reference frames, per file
 };
 
 /// Names of pressure (P<digits>) and height (H<digits>) probes.

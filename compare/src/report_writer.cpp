@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 namespace overmps::compare {
@@ -95,6 +96,30 @@ void images(std::ostream& o, const std::vector<PlotRef>& plots, const std::strin
             const std::string& prefix = "") {
   for (const auto& p : plots)
     if (p.section == section && p.title.rfind(prefix, 0) == 0) o << "\n![" << p.title << "](" << p.file << ")\n";
+}
+
+/// The free surface against the uniform fine run, inside the region (metrics `vs_reference`).
+void referenceGapTable(std::ostream& o, const json& m) {
+  std::ostringstream rows;
+  if (m.contains("runs"))
+    for (auto it = m["runs"].begin(); it != m["runs"].end(); ++it)
+      for (auto st = it.value()["surface"].begin(); st != it.value()["surface"].end(); ++st) {
+        if (!st.value().contains("vs_reference")) continue;
+        const json& g = st.value()["vs_reference"];
+        rows << "| " << it.key() << " | " << st.key() << " | " << g.value("reference", "") << " | "
+             << f(get(g, {"both", "count"}), "%.0f") << " | " << f(get(g, {"both", "mean"})) << " | "
+             << f(get(g, {"both", "p95"})) << " | " << f(get(g, {"both", "max"})) << " | "
+             << f(get(g, {"run_to_reference", "mean"})) << " | " << f(get(g, {"reference_to_run", "mean"})) << " |";
+        if (g.contains("note")) rows << " " << g["note"].get<std::string>();
+        rows << "\n";
+      }
+  if (rows.str().empty()) return;
+  o << "\nAgainst the uniform run at the region's fine spacing: the distance between the two free surfaces "
+       "(each the 1/2 isosurface of its particles' colour function, the fine level's inside the region), "
+       "counted inside the region less four fine spacings at each face in the water, both ways.\n\n"
+       "| run | time [s] | reference | points | mean [m] | p95 [m] | max [m] | run to reference, mean [m] | "
+       "reference to run, mean [m] |\n|---|---|---|---|---|---|---|---|---|\n"
+    << rows.str();
 }
 
 /// The ParaView pictures of tools/paraview-views: MPS fluid by pressure and the VOF alpha = 0.5
@@ -229,6 +254,7 @@ void writeReport(const std::filesystem::path& file, const json& m, const std::ve
         if (s.contains("note")) o << " " << s["note"].get<std::string>();
         o << "\n";
       }
+  referenceGapTable(o, m);
   images(o, plots, "depth");
 
   o << "\n## Run time against error\n\n| source | wall time [s] | end time [s] | particles | P1 peak err vs exp | "

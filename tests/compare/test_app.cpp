@@ -165,6 +165,59 @@ TEST(App, AUniformRunIsReadOverTheOverlappingRunsRegion) {
   EXPECT_FALSE(m["runs"]["ov"]["surface"]["0.56"].contains("overlap_region_of"));
 }
 
+// Against the uniform run at the region's fine spacing (surface.<t>.vs_reference): lattice
+// blocks of water with their top at z = 0.2 m; the overlapping run's fine level (x < 0.6 m)
+// lies 4 mm higher, its coarse level and a uniform 0.04 m run at the uniform run's height.
+TEST(App, TheFineSurfaceIsMeasuredAgainstTheUniformFineRun) {
+  TempDir d;
+  auto lattice = [](double l, double x1, double lift, int level, std::vector<FixtureParticle>& out) {
+    const int nx = static_cast<int>(std::lround(x1 / l)), ny = static_cast<int>(std::lround(0.4 / l)),
+              nz = static_cast<int>(std::lround(0.2 / l));
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j)
+        for (int k = 0; k < nz; ++k)
+          out.push_back({{(i + 0.5) * l, (j + 0.5) * l, (k + 0.5) * l + lift}, 0, k == nz - 1, level});
+  };
+  auto json = [](const std::string& name, double l, const std::string& overlap) {
+    return R"({"status": "completed", "end_time": 1.0, "scene": {"name": ")" + name +
+           R"(", "resolution": {"spacing": )" + std::to_string(l) +
+           R"(}, "geometry": {"tank": {"min": [0,0,0], "max": [1.0,0.4,1]}, "obstacles": []})" + overlap + "}}";
+  };
+  std::vector<FixtureParticle> fine, coarse, ovl;
+  lattice(0.02, 1.0, 0, 0, fine);
+  lattice(0.04, 1.0, 0, 0, coarse);
+  ovl = coarse;
+  lattice(0.02, 0.6, 0.004, 1, ovl);
+  const std::string csv = "time,P1\n0,0\n1,0\n";
+  writeMpsRun(d / "c", csv, json("c", 0.04, ""), {{0.56, coarse}});
+  writeMpsRun(d / "u", csv, json("u", 0.02, ""), {{0.56, fine}});
+  writeMpsRun(d / "o", csv,
+              json("o", 0.04, R"(, "overlap": {"spacing": 0.02, "region": {"min": [0,0,0], "max": [0.6,0.4,0.4]}})"),
+              {{0.56, ovl}});
+  const std::string cmd = std::string(OVERMPS_COMPARE_EXE) + " --mps " + (d / "c").string() + ":c --mps " +
+                          (d / "u").string() + ":u --mps " + (d / "o").string() + ":o --no-plots --out " +
+                          (d / "rep").string();
+  ASSERT_EQ(support::runCommand(cmd, d / "stdout.txt"), 0) << slurp(d / "stdout.txt");
+  const auto m = load(d / "rep" / "metrics.json");
+  const auto& g = m["runs"]["o"]["surface"]["0.56"]["vs_reference"];
+  ASSERT_TRUE(g.contains("both")) << g.dump();
+  EXPECT_EQ(g["reference"].get<std::string>(), "u");
+  // counted inside the region less 4 fine spacings at its faces in the water (x = 0.6, z = 0.4)
+  EXPECT_NEAR(g["counted_in"]["max"][0].get<double>(), 0.52, 1e-9);
+  EXPECT_NEAR(g["counted_in"]["max"][1].get<double>(), 0.4, 1e-9);
+  EXPECT_GT(g["both"]["count"].get<int>(), 100);
+  EXPECT_NEAR(g["run_to_reference"]["mean"].get<double>(), 0.004, 6e-4);
+  EXPECT_NEAR(g["reference_to_run"]["mean"].get<double>(), 0.004, 6e-4);
+  // the coarse uniform run is read over the same region, its water drawn at the same height
+  // (the tank's walls mirrored: no wall is a surface)
+  const auto& gc = m["runs"]["c"]["surface"]["0.56"]["vs_reference"];
+  EXPECT_EQ(gc["reference"].get<std::string>(), "u");
+  EXPECT_LT(gc["both"]["mean"].get<double>(), 0.0005);
+  EXPECT_FALSE(m["runs"]["u"]["surface"]["0.56"].contains("vs_reference"));
+  EXPECT_NE(slurp(d / "rep" / "report.md").find("Against the uniform run at the region's fine spacing"),
+            std::string::npos);
+}
+
 TEST(App, CriteriaExitCodes) {
   Fixture f;
   writeFile(f.d / "ok.yaml", "runs.ov.P1.vs_exp.peak_rel_error: {max: 0.5}\nruns.*.P1.peak: {min: 1000}\n");

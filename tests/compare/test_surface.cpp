@@ -9,6 +9,7 @@
 #include <vtkPoints.h>
 
 #include "depth_map.hpp"
+#include "particle_surface.hpp"
 #include "surface_distance.hpp"
 #include "test_fixtures.hpp"
 
@@ -155,4 +156,98 @@ TEST(DepthMap, TwoLayersAreOneWetLayer) {
   DepthGrid g{.x0 = 0, .y0 = 0, .x1 = 1, .y1 = 1, .cell = 0.25};
   auto m = depthFromSurface(g, both, {});
   EXPECT_NEAR(m.at(1, 2), 0.2, 1e-6);
+}
+
+namespace {
+
+/// A block of particles on the lattice of spacing l filling [x0, x1] x [y0, y1] x [0, top],
+/// raised by `lift`; its top layer is the free surface.
+ParticleSurfaceInput block(double l, double x0, double x1, double y0, double y1, double top, double lift = 0) {
+  ParticleSurfaceInput s;
+  s.spacing = l;
+  const int nx = static_cast<int>(std::lround((x1 - x0) / l)), ny = static_cast<int>(std::lround((y1 - y0) / l)),
+            nz = static_cast<int>(std::lround(top / l));
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k) {
+        Vec3 p{x0 + (i + 0.5) * l, y0 + (j + 0.5) * l, (k + 0.5) * l + lift};
+        s.fluid.push_back(p);
+        if (k == nz - 1) s.free_surface.push_back(p);
+      }
+  return s;
+}
+
+}  // namespace
+
+TEST(ParticleSurface, LiesAtTheWatersEdgeAtEverySpacing) {
+  // the top layer's centres at 0.2 - l/2: the surface at 0.2 whatever l
+  for (double l : {0.02, 0.04}) {
+    auto s = block(l, 0, 0.4, 0, 0.4, 0.2);
+    auto pd = particleSurface(s.fluid, l, {{-0.1, -0.1, -0.1}, {0.5, 0.5, 0.4}});
+    ASSERT_GT(pd->GetNumberOfPoints(), 0);
+    int top = 0;
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i) {
+      double x[3];
+      pd->GetPoint(i, x);
+      if (x[0] < 0.1 || x[0] > 0.3 || x[1] < 0.1 || x[1] > 0.3 || x[2] < 0.1) continue;
+      ++top;
+      EXPECT_NEAR(x[2], 0.2, 0.05 * l) << "l = " << l;
+    }
+    EXPECT_GT(top, 100);
+    // drawn against the tank the block fills, a wetted wall or floor is no surface: every
+    // vertex is the top's
+    const Solids tank{Box{{0, 0, 0}, {0.4, 0.4, 1.0}}, {}};
+    auto walled = particleSurface(s.fluid, l, {{-0.1, -0.1, -0.1}, {0.5, 0.5, 0.4}}, tank);
+    ASSERT_GT(walled->GetNumberOfPoints(), 0);
+    double zmin = 1, zmax = 0;
+    for (vtkIdType i = 0; i < walled->GetNumberOfPoints(); ++i) {
+      double x[3];
+      walled->GetPoint(i, x);
+      zmin = std::min(zmin, x[2]), zmax = std::max(zmax, x[2]);
+    }
+    EXPECT_NEAR(zmin, 0.2, 0.05 * l) << "l = " << l;
+    EXPECT_NEAR(zmax, 0.2, 0.05 * l) << "l = " << l;
+    // water against an obstacle's face (x = 0.3, the obstacle taller than the water): the face
+    // is no surface either, outside the obstacle
+    auto part = block(l, 0, 0.3, 0, 0.4, 0.2);
+    const Solids box{Box{{0, 0, 0}, {0.4, 0.4, 1.0}}, {Box{{0.3, 0, 0}, {0.4, 0.4, 0.5}}}};
+    auto beside = particleSurface(part.fluid, l, {{-0.1, -0.1, -0.1}, {0.5, 0.5, 0.4}}, box);
+    int outside = 0;
+    for (vtkIdType i = 0; i < beside->GetNumberOfPoints(); ++i) {
+      double x[3];
+      beside->GetPoint(i, x);
+      if (x[0] > 0.3 + 1e-9) continue;
+      ++outside;
+      EXPECT_NEAR(x[2], 0.2, 0.05 * l) << "l = " << l << " at x = " << x[0];
+    }
+    EXPECT_GT(outside, 100);
+  }
+}
+
+TEST(ParticleSurface, GapBetweenTwoRunsIsTheirSurfacesDistance) {
+  const Box keep{{0.1, 0.1, 0.0}, {0.3, 0.3, 0.4}};
+  auto a = block(0.02, 0, 0.4, 0, 0.4, 0.2);
+  // the same water: no gap
+  auto same = surfaceGap(a, a, keep);
+  EXPECT_GT(same.both.count, 100u);
+  EXPECT_NEAR(same.both.max, 0.0, 1e-6);
+  // raised by 0.3 l: the gap is 0.006 m both ways; the sides and the floor, where the colour
+  // function also falls to 1/2, are not free surface and are not counted
+  auto b = block(0.02, 0, 0.4, 0, 0.4, 0.2, 0.006);
+  auto g = surfaceGap(a, b, keep);
+  EXPECT_GT(g.a_to_b.count, 100u);
+  EXPECT_GT(g.b_to_a.count, 100u);
+  EXPECT_NEAR(g.a_to_b.mean, 0.006, 3e-4);
+  EXPECT_NEAR(g.b_to_a.mean, 0.006, 3e-4);
+  EXPECT_NEAR(g.both.max, 0.006, 6e-4);
+  // a coarser run of the same water is drawn at the same surface: within a tenth of the fine
+  // spacing, where the particles' own surfaces lie 0.01 m apart
+  auto c = block(0.04, 0, 0.4, 0, 0.4, 0.2);
+  auto gc = surfaceGap(a, c, keep);
+  EXPECT_GT(gc.both.count, 100u);
+  EXPECT_LT(gc.both.mean, 0.002);
+  // no free-surface particle: nothing counted
+  auto wet = a;
+  wet.free_surface.clear();
+  EXPECT_EQ(surfaceGap(wet, b, keep).a_to_b.count, 0u);
 }
