@@ -176,6 +176,32 @@ TEST(PressureGradient, ThinNeighbourhoodFallsBackToThePlainForm) {
   EXPECT_EQ(corrected.at(l.parts, l.nl, l.c, w, 0), plain.at(l.parts, l.nl, l.c, w, 0));
 }
 
+// Where the corrective matrix is unusable the fallback is the uncorrected gradient the scene
+// has, density floor included: a lone pair (n far below n0) gets d / (f n0), not d / n0.
+TEST(PressureGradient, ThinNeighbourhoodFallsBackWithItsDensityFloor) {
+  Lattice l(kL0, 1, kRe);
+  Particles pair;
+  pair.add(Vec3::Zero(), Kind::Fluid);
+  pair.add(Vec3(kL0, 0, 0), Kind::Fluid);
+  pair.p = {0.0, 1000.0};
+  l.parts = pair;
+  l.index();
+  ASSERT_LT(l.parts.n[0], 0.3 * l.c.n0);
+  const PressureGradient floored(Gradient::Difference, false, 0.2, SolidNeighbours::Value, Vec3::Zero(), false, 0, 0.3),
+      plain(Gradient::Difference, false, 0.2);
+  PressureGradient corrected(Gradient::Difference, true, 0.2, SolidNeighbours::Value, Vec3::Zero(), false, 0, 0.3);
+  corrected.prepare(l.parts, l.nl, l.c, l.w, l.all);
+  EXPECT_EQ(corrected.correctedCount(), 0);
+  const double* w = l.w.data() + l.nl.start[0];
+  const Vec3 g = corrected.at(l.parts, l.nl, l.c, w, 0);
+  EXPECT_EQ(g, floored.at(l.parts, l.nl, l.c, w, 0));
+  EXPECT_NEAR(g.x(), plain.at(l.parts, l.nl, l.c, w, 0).x() / 0.3, 1e-9 * std::abs(g.x()));
+  // numerics.gradient_correction_fallback_floor=false: d/n0 there, as before
+  PressureGradient before(Gradient::Difference, true, 0.2, SolidNeighbours::Value, Vec3::Zero(), false, 0, 0.3, false);
+  before.prepare(l.parts, l.nl, l.c, l.w, l.all);
+  EXPECT_EQ(before.at(l.parts, l.nl, l.c, w, 0), plain.at(l.parts, l.nl, l.c, w, 0));
+}
+
 namespace {
 struct Regularise {
   Lattice& l;

@@ -7,14 +7,16 @@
 namespace overmps {
 
 PressureGradient::PressureGradient(Gradient form, bool correction, double threshold, SolidNeighbours solids,
-                                   const Vec3& rho_g, bool space_potential, double reference_ramp, double density_floor)
+                                   const Vec3& rho_g, bool space_potential, double reference_ramp, double density_floor,
+                                   bool fallback_floor)
     : correction_(correction),
       solids_(solids),
       spp_(space_potential),
       rho_g_(rho_g),
       threshold_(threshold),
       ramp_(reference_ramp),
-      floor_(density_floor) {
+      floor_(density_floor),
+      fallback_floor_(fallback_floor) {
   ref_ = form == Gradient::Minimum      ? Reference::Minimum
          : form == Gradient::Difference ? Reference::Self
                                         : Reference::Negative;
@@ -37,6 +39,7 @@ void PressureGradient::prepare(const Particles& parts, const NeighborList& nl, c
                                const std::vector<double>& pair_w, const std::vector<std::int32_t>& fluid) {
   if (!correction_) return;
   m_.resize(parts.size());
+  corrected_.assign(parts.size(), 0);
   const double full = c.n0 / LevelConstants::d;  // eigenvalues of the sum on a full lattice
   const Mat3 plain = Mat3::Identity() / full;
   const auto& x = parts.pos;
@@ -62,6 +65,7 @@ void PressureGradient::prepare(const Particles& parts, const NeighborList& nl, c
     eig.computeDirect(s);
     if (eig.eigenvalues().minCoeff() > threshold_ * full) {
       m_[i] = s.inverse();
+      corrected_[i] = 1;
       ++count;
     } else {
       m_[i] = plain;
@@ -86,7 +90,8 @@ Vec3 PressureGradient::withReference(const Particles& parts, const NeighborList&
     const auto [r, wa] = atmosphere(parts, nl, c, w, i);
     if (wa > 0) s += (0.0 - p_ref) / r.squaredNorm() * wa * r;
   }
-  if (correction_) return m_[i] * s;
+  // (a floor of 1 keeps the fallback's d/n0 I as stored: the same bits as before the floor)
+  if (correction_ && (corrected_[i] || floor_ >= 1 || !fallback_floor_)) return m_[i] * s;
   if (floor_ < 1) return LevelConstants::d / std::max(floor_ * c.n0, std::min(parts.n[i], c.n0)) * s;
   return LevelConstants::d / c.n0 * s;
 }

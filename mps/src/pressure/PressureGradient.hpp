@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,8 @@ enum class SolidNeighbours { Value, Mirror, AtLeastMirror };
 /// M_i = C_i = [sum_j W_ij r_ij (x) r_ij / |r_ij|^2]^-1, which makes "difference" exact for a
 /// linear field on any neighbourhood; where the neighbourhood is too thin for C_i (its smallest
 /// eigenvalue below threshold times the full lattice's n0/d: a sheet, a splash) the uncorrected
-/// M_i is kept. With mirrored solids (a Neumann wall) a wall or dummy neighbour counts as
-/// p_j = p_i + rho g.(r_j - r_i).
+/// M_i is kept, with its density floor (numerics.gradient_correction_fallback_floor). With mirrored solids (a Neumann
+/// wall) a wall or dummy neighbour counts as p_j = p_i + rho g.(r_j - r_i).
 class PressureGradient {
  public:
   enum class Reference { Minimum, Self, Negative };
@@ -41,10 +42,11 @@ class PressureGradient {
   /// / n0): it completes the corrective matrix at a free surface and counts for the minimum.
   /// reference_ramp (numerics.gradient_reference_ramp): the width in n / n0 over which the
   /// minimum's reference falls from p_min to 0 below n0 under the space potential; 0: a jump.
-  /// density_floor: f of the uncorrected M_i above; 1: d/n0.
+  /// density_floor: f of the uncorrected M_i above; 1: d/n0. fallback_floor: where C_i is not
+  /// used the floor holds too; false: d/n0 there.
   PressureGradient(Gradient form, bool correction, double threshold, SolidNeighbours solids = SolidNeighbours::Value,
                    const Vec3& rho_g = Vec3::Zero(), bool space_potential = false, double reference_ramp = 0,
-                   double density_floor = 1);
+                   double density_floor = 1, bool fallback_floor = true);
 
   /// C_i (or the uncorrected d/n0 I) of every particle listed, from the stored pair weights.
   void prepare(const Particles& parts, const NeighborList& nl, const LevelConstants& c,
@@ -78,7 +80,9 @@ class PressureGradient {
   double threshold_;
   double ramp_;
   double floor_;
+  bool fallback_floor_;
   std::vector<Mat3> m_;
+  std::vector<std::uint8_t> corrected_;  ///< 1 where m_ is C_i
   long corrected_count_ = 0;
 };
 

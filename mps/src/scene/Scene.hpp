@@ -98,6 +98,11 @@ struct Numerics {
   /// The corrective matrix is used where its inverse's smallest eigenvalue exceeds this times
   /// the full lattice's (below it the neighbourhood is a sheet or a splash), in (0, 1).
   double gradient_correction_threshold = 0.2;
+  /// Where the corrective matrix is not used, the uncorrected gradient keeps the density floor
+  /// (gradient_density_floor); false: it falls back to d/n0, as before 2026-12-24. With the
+  /// floor the corrected gradient's front at 0.02 m is the defaults' (docs/validation.md,
+  /// "The corrected gradient's fallback keeps the density floor").
+  bool gradient_correction_fallback_floor = true;
   /// PPE source: "mixed" (eq. (9)), "high_order" (Khayyer & Gotoh 2009) or "high_order_ecs"
   /// (with the error-compensating terms, Khayyer & Gotoh 2011) (pressure/SourceTerm.hpp).
   Source source = Source::Mixed;

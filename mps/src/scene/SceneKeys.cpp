@@ -132,6 +132,8 @@ std::vector<SceneKey> makeTable() {
        "pressure gradient: p_j - p_min (Koshizuka & Oka 1996); p_j + p_i, eq. (5); p_j - p_i, eq. (4)"},
       {"numerics.gradient_correction", SCENE_FIELD(numerics.gradient_correction), any(), "",
        "the gradient times the corrective matrix (Khayyer & Gotoh 2011): exact for linear fields"},
+      {"numerics.gradient_correction_fallback_floor", SCENE_FIELD(numerics.gradient_correction_fallback_floor), any(),
+       "", "where the corrective matrix is not used, the uncorrected gradient keeps its density floor; false: d/n0"},
       {"numerics.gradient_correction_threshold", SCENE_FIELD(numerics.gradient_correction_threshold), open(0, 1), "",
        "the corrective matrix only where its smallest eigenvalue exceeds this times the lattice's"},
       {"numerics.source", SCENE_CHOICE(numerics.source, "mixed", "high_order", "high_order_ecs"), any(), "",

@@ -35,10 +35,10 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
   m.surface = std::make_unique<AsymmetrySurfaceDetector>(n.surface_threshold, n.surface_density_ratio);
   m.source = makeSourceTerm(n.source, n.gamma);
   m.wall = makeWallPressure(n.wall_pressure);
-  m.gradient = std::make_unique<PressureGradient>(n.gradient, n.gradient_correction, n.gradient_correction_threshold,
-                                                  m.wall->inGradient(), scene.density * scene.gravity,
-                                                  n.free_surface == FreeSurface::SpacePotential,
-                                                  n.gradient_reference_ramp, n.gradient_density_floor);
+  m.gradient = std::make_unique<PressureGradient>(
+      n.gradient, n.gradient_correction, n.gradient_correction_threshold, m.wall->inGradient(),
+      scene.density * scene.gravity, n.free_surface == FreeSurface::SpacePotential, n.gradient_reference_ramp,
+      n.gradient_density_floor, n.gradient_correction_fallback_floor);
   m.regularisers = makeRegularisers(scene);
   const double nuA = n.artificial_viscosity * spacing * std::sqrt(scene.gravity.norm() * spacing);
   if (n.artificial_viscosity_form == ViscosityForm::Residual && nuA > 0)
