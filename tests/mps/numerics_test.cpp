@@ -159,15 +159,22 @@ TEST(PressureGradient, DensityFloorGivesASurfaceParticleTheGradientOfItsNeighbou
   EXPECT_EQ(gradient(0.5, inner), gradient(1.0, inner));
 }
 
-// A lone pair has no usable corrective matrix: the gradient falls back to the plain form.
-TEST(PressureGradient, ThinNeighbourhoodFallsBackToThePlainForm) {
-  Lattice l(kL0, 1, kRe);
+namespace {
+/// Two fluid particles a spacing apart, at 0 and 1000 Pa: no usable corrective matrix.
+void makeLonePair(Lattice& l) {
   Particles pair;
   pair.add(Vec3::Zero(), Kind::Fluid);
   pair.add(Vec3(kL0, 0, 0), Kind::Fluid);
   pair.p = {0.0, 1000.0};
   l.parts = pair;
   l.index();
+}
+}  // namespace
+
+// A lone pair has no usable corrective matrix: the gradient falls back to the plain form.
+TEST(PressureGradient, ThinNeighbourhoodFallsBackToThePlainForm) {
+  Lattice l(kL0, 1, kRe);
+  makeLonePair(l);
   PressureGradient plain(Gradient::Difference, false, 0.2), corrected(Gradient::Difference, true, 0.2);
   plain.prepare(l.parts, l.nl, l.c, l.w, l.all);
   corrected.prepare(l.parts, l.nl, l.c, l.w, l.all);
@@ -180,12 +187,7 @@ TEST(PressureGradient, ThinNeighbourhoodFallsBackToThePlainForm) {
 // has, density floor included: a lone pair (n far below n0) gets d / (f n0), not d / n0.
 TEST(PressureGradient, ThinNeighbourhoodFallsBackWithItsDensityFloor) {
   Lattice l(kL0, 1, kRe);
-  Particles pair;
-  pair.add(Vec3::Zero(), Kind::Fluid);
-  pair.add(Vec3(kL0, 0, 0), Kind::Fluid);
-  pair.p = {0.0, 1000.0};
-  l.parts = pair;
-  l.index();
+  makeLonePair(l);
   ASSERT_LT(l.parts.n[0], 0.3 * l.c.n0);
   const PressureGradient floored(Gradient::Difference, false, 0.2, SolidNeighbours::Value, Vec3::Zero(), false, 0, 0.3),
       plain(Gradient::Difference, false, 0.2);
