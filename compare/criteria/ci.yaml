@@ -3,23 +3,23 @@
 #   interFoam at 0.04 m (np 1) to 0.6 s, overmps-compare against the experiment.
 # Metric definitions: compare/README.md. All windows end at 0.6 s (the runs' end).
 #
-# RE-MEASURED 2026-12-22 (evening) for the numerics defaults of issue 12 (space-potential free
-# surface with scale 2, artificial viscosity 0.2, wall guard 0.25, the gradient's reference ramp
-# 0.1, and since that evening its density floor 0.3 with the dummies in the PPE;
-# docs/validation.md "Numerics: the variants", "The density floor and the dummies as the
-# defaults"):
+# RE-MEASURED 2026-12-24 for the numerics defaults of issue 12 (space-potential free surface
+# at scale 1, artificial viscosity 0.2, wall guard 0.25, the gradient's reference ramp 0.1, its
+# density floor 0.3 with the dummies in the PPE, and since 2026-12-24 the corrected gradient
+# with the time-scale correction at 20 m/s; docs/validation.md "Numerics: the variants", "The
+# corrected gradient as the default"):
 #   overmps run mps/cases/kleefsman-uni-coarse.yaml --out M --end-time 0.6 --threads 1 \
 #       --set output.vtk_interval=0.02
 #   overmps-compare --mps M --vof V --exp test_case_2_exp_data.dat --out R --criteria this
 # (V: interFoam at 0.04 m; the vof.* lines keep the values they were set from on 2026-12-12.)
 # The run is deterministic on one thread. Each MPS bound sits around the new value, tighter
-# than before where the value improved. On 2026-12-22 (evening) one bound was LOOSENED: the P1
-# peak ratios' lower bound (0.90 -> 0.70), the peak having fallen from 13 % above the
-# measurement to 15 % below it (its upper bound tightened 1.35 -> 1.05); every other MPS bound
-# was kept or tightened (values before that evening in brackets).
-# On 2026-12-17 the H2 bound against the experiment over 0-0.6 s was LOOSENED (0.11 -> 0.16):
-# the defaults' front reaches H2 about 60 ms late, the plain method's 48 ms (its NMAE 0.076);
-# that regression is reported in the closing notes of issue 12, not hidden.
+# than before where the value improved (values of 2026-12-22, evening, in brackets). On
+# 2026-12-24 two upper bounds were RAISED because the value crossed them toward or past the
+# measurement: the P1 peak ratios (1.05 -> 1.25, issue 12's 25 % at 0.04 m; the peak went from
+# 15 % below the measurement to 12-13 % above it; the lower bound tightened 0.70 -> 0.95) and
+# the impulse ratio (0.80 -> 0.95, the impulse from 32 % to 15 % short; lower 0.55 -> 0.70).
+# On 2026-12-17 the H2 bound against the experiment over 0-0.6 s was loosened (0.11 -> 0.16),
+# since tightened back to 0.10 (its value 0.076, the plain method's 0.076).
 # RE-MEASURE AND RESET THEM WHEN THE NUMERICS CHANGE (run the test with KEEP_TEST_DIRS=1 and
 # read <tmp>/report/metrics.json). Each line: measured value -> bound (margin). Without
 # OpenFOAM, tests/ci/ci_compare.sh drops the vof / vs_vof / surface lines.
@@ -32,41 +32,42 @@ vof.end_time: {min: 0.5999}
 
 # --- P1 (box front face, z = 0.021) against the experiment (onset 0.3934 s, peak
 #     11 239 Pa at 0.4150 s)
-# onset (1 kPa): measured +0.0641 s (MPS 0.4575 s) [+0.0618] -> [+0.04, +0.08]
+# onset (1 kPa): measured +0.0662 s (MPS 0.4596 s) [+0.0641] -> [+0.04, +0.08]
 runs.*.P1.vs_exp.onset_time_error: {min: 0.04, max: 0.08}
-# peak time: measured +0.0720 s (MPS 0.4870 s) [+0.0780] -> [+0.05, +0.09]
-runs.*.P1.vs_exp.peak_time_error: {min: 0.05, max: 0.09}
-# peak magnitude: measured raw 9 551 Pa, ratio 0.850 to the measured raw peak (1 ms box mean,
-#   ratio 0.860 to the measured box peak) [1.132 / 1.140] -> ratios in [0.70, 1.05] (the lower
-#   bound loosened, see the header)
-runs.*.P1.vs_exp.peak_ratio: {min: 0.70, max: 1.05}
-runs.*.P1.vs_exp.peak_box_ratio: {min: 0.70, max: 1.05}
-# raw peak over its 1 ms box mean: measured 1.002 [1.007] -> max 1.3 (issue 12: a spike shows here)
+# peak time: measured +0.0630 s (MPS 0.4780 s) [+0.0720] -> [+0.045, +0.08]
+runs.*.P1.vs_exp.peak_time_error: {min: 0.045, max: 0.08}
+# peak magnitude: measured raw 12 553 Pa, ratio 1.117 to the measured raw peak (1 ms box mean
+#   12 501 Pa, ratio 1.128 to the measured box peak) [0.850 / 0.860] -> ratios in [0.95, 1.25]
+#   (the upper bound raised, see the header)
+runs.*.P1.vs_exp.peak_ratio: {min: 0.95, max: 1.25}
+runs.*.P1.vs_exp.peak_box_ratio: {min: 0.95, max: 1.25}
+# raw peak over its 1 ms box mean: measured 1.004 [1.002] -> max 1.3 (issue 12: a spike shows here)
 runs.*.P1.raw_over_box: {max: 1.3}
 # impact window [onset_exp - 0.02, + 0.1] s at 1 kHz, mean |p - p_exp| / 11 239:
-#   measured 0.466 [0.466] -> max 0.60 (+29 %); (window RMS 0.577, not bounded)
+#   measured 0.489 [0.466] -> max 0.60 (+23 %); (window RMS 0.592, not bounded)
 runs.*.P1.vs_exp.window_mae: {max: 0.60}
 # impulse over the 50 ms from each signal's own onset (the impact's strength whatever its lag;
-#   added 2026-12-22, late): measured 289 Pa s against the measurement's 427, ratio 0.676
-#   -> [0.55, 0.80] (a 1 ms peak within 15 % can hide an impact 40 % too weak: issue 12's note)
-runs.*.P1.vs_exp.impulse_ratio: {min: 0.55, max: 0.80}
+#   added 2026-12-22, late): measured 365 Pa s against the measurement's 427, ratio 0.853
+#   [0.676] -> [0.70, 0.95] (a 1 ms peak within 15 % can hide an impact 40 % too weak: issue
+#   12's note; the upper bound raised, see the header)
+runs.*.P1.vs_exp.impulse_ratio: {min: 0.70, max: 0.95}
 
 # --- H2 (x = 0.992) over 0-0.6 s at 1 kHz
-# NMAE vs experiment: measured 0.1021 [0.1290] -> max 0.13 (+27 %; an MPS H2 of 0 gives about
-#   0.2; before issue 12's defaults 0.0764 and max 0.11, see the header)
-runs.*.H2.vs_exp.nmae: {max: 0.13}
-# arrival (+0.01 m): measured +0.0543 s (exp 0.3584 s) [+0.0594] -> [+0.03, +0.075]
+# NMAE vs experiment: measured 0.0757 [0.1021] -> max 0.10 (+32 %; an MPS H2 of 0 gives about
+#   0.2)
+runs.*.H2.vs_exp.nmae: {max: 0.10}
+# arrival (+0.01 m): measured +0.0588 s (exp 0.3584 s) [+0.0543] -> [+0.03, +0.075]
 runs.*.H2.vs_exp.arrival_time_error: {min: 0.03, max: 0.075}
-# NMAE vs VOF: measured 0.0824 [0.1165] -> max 0.11 (+33 %)
-runs.*.H2.vs_vof.nmae: {max: 0.11}
+# NMAE vs VOF: measured 0.0775 [0.0824] -> max 0.10 (+29 %)
+runs.*.H2.vs_vof.nmae: {max: 0.10}
 
-# --- free surface at 0.56 s against the VOF alpha = 0.5 isosurface (1175 MPS surface points)
-# mean distance: measured 0.0107 m [0.0119] -> max 0.015 m (+40 %)
+# --- free surface at 0.56 s against the VOF alpha = 0.5 isosurface (1386 MPS surface points)
+# mean distance: measured 0.0111 m [0.0107] -> max 0.015 m (+35 %)
 runs.*.surface.0.56.whole.mean: {max: 0.015}
-# 95th percentile: measured 0.0296 m [0.0318] -> max 0.040 m (+35 %)
-runs.*.surface.0.56.whole.p95: {max: 0.040}
-# depth maps (81 x 25 cells), mean |h_MPS - h_VOF|: measured 0.0195 m [0.0207] -> max 0.026 m (+33 %)
-runs.*.surface.0.56.depth.mean_abs_diff: {max: 0.026}
+# 95th percentile: measured 0.0200 m [0.0296] -> max 0.027 m (+35 %)
+runs.*.surface.0.56.whole.p95: {max: 0.027}
+# depth maps (81 x 25 cells), mean |h_MPS - h_VOF|: measured 0.0175 m [0.0195] -> max 0.024 m (+37 %)
+runs.*.surface.0.56.depth.mean_abs_diff: {max: 0.024}
 
 # --- the VOF reference itself (catches a broken foam case; interFoam at 0.04 m)
 # H2 NMAE vs experiment: measured 0.0537 -> max 0.08 (+49 %)

@@ -60,7 +60,8 @@ struct ProbesCsv {
 ProbesCsv readProbesCsv(const fs::path& file);
 
 /// The numerics before issue 12 ("plain": the Dirichlet surface, no artificial viscosity, no
-/// wall guard, the gradient over n0, no dummies in the PPE) as `key=value` overrides, for the
+/// wall guard, the gradient over n0 and uncorrected, no dummies in the PPE, the time-scale
+/// correction at 40 m/s) as `key=value` overrides, for the
 /// tests whose bounds were measured under it (bench/numerics-study spells the same keys).
 const std::vector<std::string>& plainMethodKeys();
 /// The same as `--set key=value` words for an `overmps run` command line.

@@ -93,28 +93,33 @@ struct Numerics {
   /// cannot see (mps/tools/lattice_stability.py): still water reached 2 m/s in 1 s.
   Gradient gradient = Gradient::Minimum;
   /// Multiply the gradient by the corrective matrix of Khayyer & Gotoh (2011), which makes it
-  /// exact for a linear field on any neighbourhood (pressure/PressureGradient.hpp).
-  bool gradient_correction = false;
+  /// exact for a linear field on any neighbourhood (pressure/PressureGradient.hpp). With it,
+  /// wave speed 20 and space_potential_scale 1, H4 is within 5 % of the measurement at 0.5 and
+  /// 1 s at every spacing 0.05-0.02 m and the P1 1 ms peak +10 % at 0.03 and 0.02 m; without
+  /// it the reservoir drains too slowly (H4 at 1 s +5.6 % at 0.02 m, +15 % at 0.04 m)
+  /// (docs/validation.md, "The corrected gradient as the default"). It needs the space
+  /// potential: under the Dirichlet surface it is unstable.
+  bool gradient_correction = true;
   /// The corrective matrix is used where its inverse's smallest eigenvalue exceeds this times
   /// the full lattice's (below it the neighbourhood is a sheet or a splash), in (0, 1).
   double gradient_correction_threshold = 0.2;
   /// Where the corrective matrix is not used, the uncorrected gradient keeps the density floor
-  /// (gradient_density_floor); false: it falls back to d/n0, as before 2026-12-24. With the
-  /// floor the corrected gradient's front at 0.02 m is the defaults' (docs/validation.md,
-  /// "The corrected gradient's fallback keeps the density floor").
+  /// (gradient_density_floor), so that a sheet or a splash is pushed by the neighbours it has;
+  /// false: it falls back to d/n0 (Khayyer & Gotoh 2011), which slows the front at 0.02 m
+  /// (docs/validation.md, "The corrected gradient's fallback keeps the density floor").
   bool gradient_correction_fallback_floor = true;
   /// PPE source: "mixed" (eq. (9)), "high_order" (Khayyer & Gotoh 2009) or "high_order_ecs"
   /// (with the error-compensating terms, Khayyer & Gotoh 2011) (pressure/SourceTerm.hpp).
   Source source = Source::Mixed;
   /// m/s; > 0: the source acts over max(dt, l0 / c) instead of dt (time-scale correction),
   /// so that the pressure does not scale with 1/dt once dt < l0/c; 0: off.
-  /// 40 m/s is about ten times the dam break's largest flow speed (the weakly compressible
-  /// rule, Monaghan 1994) and l0 / max_dt of the Kleefsman runs at 0.04-0.02 m as the bench
-  /// makes them, so there nothing changes; at 0.05 m with a 1 ms step it acts (l0 / c =
-  /// 1.25 ms), and below l0 / c the impact no longer grows with 1/dt
-  /// (0.04 m, max_dt 0.5 ms: P1 1 ms peak +9 %, onset +2 ms against 1 ms; off: +13 %, -11 ms;
-  /// docs/validation.md, "Numerics: the variants").
-  double pressure_wave_speed = 40.0;
+  /// 20 m/s is about five times the dam break's largest flow speed (the weakly compressible
+  /// rule asks ten, Monaghan 1994): l0 / c is 2 ms at 0.04 m and 1 ms at 0.02 m, so it acts at
+  /// the bench's steps of every spacing and takes the corrected gradient's first-contact
+  /// overshoot out (P1 1 ms peak at 0.05-0.02 m: 40 m/s -41 / +56 / -24 / +35 %, 20 m/s
+  /// -21 / +16 / -8 / +10 %; docs/validation.md, "The corrected gradient's fallback keeps
+  /// the density floor").
+  double pressure_wave_speed = 20.0;
   /// In spacings; > 0: dynamic stabilisation of pairs closer than this (Tsuruta et al. 2013).
   double ds_distance = 0.0;
   /// Particle shifting: "none", "fickian" (Lind et al. 2012) or "optimised" (Khayyer, Gotoh &
@@ -135,10 +140,11 @@ struct Numerics {
   /// p = 0 lies half a spacing above a flat surface layer; LevelConstants::spp_scale).
   FreeSurface free_surface = FreeSurface::SpacePotential;
   /// The space potential's virtual neighbour weighs this times the scale that is exact for the
-  /// top layer of a lattice (the layers below are short of n0 too, and the water settles a
-  /// little compressed): 2 brings still water's floor to +2.0 % of rho g h (1: +5.7 %) and the
-  /// P1 peak at 0.04 m to +10 % (1: +54 %) (docs/validation.md, "Numerics: the variants").
-  double space_potential_scale = 2.0;
+  /// top layer of a lattice. Under the uncorrected gradient the layers below the top are short
+  /// of n0 too and 2 was needed to bring still water's floor to +2.0 % of rho g h (1: +5.7 %);
+  /// under the corrected gradient 1 puts it at -0.1 % (2: -2.8 %) (docs/validation.md,
+  /// "The corrected gradient's fallback keeps the density floor").
+  double space_potential_scale = 1.0;
   /// Under the space potential the minimum gradient's reference falls from p_min to 0 as n goes
   /// from n0 to (1 - this) n0 (pressure/PressureGradient.cpp); 0: it jumps to 0 below n0. 0.1
   /// holds the 0.025 m still water at 0.034 m/s (0: 0.087) and makes the 0.04 m P1 peak
