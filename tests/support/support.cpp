@@ -99,8 +99,8 @@ ProbesCsv readProbesCsv(const fs::path& file) {
 
 const std::vector<std::string>& plainMethodKeys() {
   static const std::vector<std::string> keys{"numerics.free_surface=dirichlet", "numerics.artificial_viscosity=0",
-                                             "numerics.wall_distance=0", "numerics.gradient_density_floor=1",
-                                             "numerics.dummies_in_ppe=false", "numerics.gradient_correction=false",
+                                             "numerics.wall_distance=0",        "numerics.gradient_density_floor=1",
+                                             "numerics.dummies_in_ppe=false",   "numerics.gradient_correction=false",
                                              "numerics.pressure_wave_speed=40", "numerics.space_potential_scale=2"};
   return keys;
 }
