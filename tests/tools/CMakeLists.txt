@@ -16,3 +16,7 @@ set_tests_properties(tools.face_acceleration PROPERTIES LABELS tools TIMEOUT 60)
 add_test(NAME tools.front_profiles
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/front_profiles_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(tools.front_profiles PROPERTIES LABELS tools TIMEOUT 60)
+# tools/run-figures history on a made-up run, interFoam case and measurement (a second).
+add_test(NAME tools.run_figures_history
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_figures_history_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(tools.run_figures_history PROPERTIES LABELS tools TIMEOUT 60)
