@@ -62,8 +62,9 @@ ProbesCsv readProbesCsv(const fs::path& file);
 /// The numerics before issue 12 ("plain": the Dirichlet surface, no artificial viscosity, no
 /// wall guard, the gradient over n0 and uncorrected, no dummies in the PPE, the time-scale
 /// correction at 40 m/s) as `key=value` overrides, for the tests whose bounds were measured
-/// under it (bench/numerics-study spells the same keys). The corrected gradient is off in it
-/// because it is unstable under the Dirichlet surface.
+/// under it (bench/numerics-study spells the same keys). The corrected gradient is off and the
+/// wave speed 40 m/s in it: the Dirichlet surface holds still water only so (docs/validation.md,
+/// "The corrected gradient as the default").
 const std::vector<std::string>& plainMethodKeys();
 /// The same as `--set key=value` words for an `overmps run` command line.
 std::string plainMethodSets();
