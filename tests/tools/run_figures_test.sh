@@ -46,7 +46,8 @@ check "the drift counted from 200 fine particles" "| 3.0% |"
 check "the wall time against the reference's" "(0.25)"
 check "a probe dry in the reference has no ratio" "50 (reference dry)"
 # --box 10: the reference's whole triangle (2 Pa s) in 10 ms, 200 Pa
-"$src/tools/run-figures" pair "$tmp/ref" "$tmp/run" --box 10 >"$tmp/box.md" 2>&1 || bad "run-figures pair --box: exit $?"
+"$src/tools/run-figures" pair "$tmp/ref" "$tmp/run" --box 10 >"$tmp/box.md" 2>&1 ||
+    bad "run-figures pair --box: exit $?"
 grep -F '| ref | 200 (+0.0%) |' "$tmp/box.md" >/dev/null && ok "the peak over a 10 ms box" ||
     bad "the peak over a 10 ms box: $(grep -F '| ref | ' "$tmp/box.md")"
 exit $fail
