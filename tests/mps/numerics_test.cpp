@@ -15,6 +15,7 @@
 #include "viscosity/ResidualViscosity.hpp"
 #include "viscosity/WallSlip.hpp"
 #include "wall/WallGuard.hpp"
+#include "wall/WallPressure.hpp"
 
 using namespace overmps;
 
@@ -328,6 +329,64 @@ TEST(WallGuard, PutsCentresBackAndRemovesOnlyTheMotionIntoTheFace) {
   EXPECT_EQ(l.parts.vel[2], Vec3(0, 0, -1.0));
   // kinetic energy taken (2 + 0.5 per unit mass) against the potential given back by lifting
   EXPECT_NEAR(st.energy, -(0.5 * 4.0 + 0.5 * 1.0) + 9.8 * 0.35 * kL0, 1e-12);
+}
+
+// The extrapolated wall's mirror image: across the floor, through a corner (every face the
+// point lies beyond), and across the nearest free face of an obstacle (not the one on the floor).
+TEST(ExtrapolatedWall, GhostIsTheMirrorImageAcrossTheNearestFace) {
+  const Box tank{Vec3::Zero(), Vec3::Ones()};
+  const ExtrapolatedWall wall(tank, true, {Box{Vec3(0.4, 0, 0), Vec3(0.6, 1, 0.3)}});
+  EXPECT_TRUE(wall.ghost(Vec3(0.2, 0.5, -0.03)).isApprox(Vec3(0.2, 0.5, 0.03)));
+  EXPECT_TRUE(wall.ghost(Vec3(-0.01, 0.5, -0.03)).isApprox(Vec3(0.01, 0.5, 0.03)));
+  EXPECT_TRUE(wall.ghost(Vec3(0.42, 0.5, 0.1)).isApprox(Vec3(0.38, 0.5, 0.1)));
+  EXPECT_TRUE(wall.ghost(Vec3(0.5, 0.5, 0.29)).isApprox(Vec3(0.5, 0.5, 0.31)));
+  // an open top is no face: a point above the rim is its own image
+  EXPECT_TRUE(wall.ghost(Vec3(0.2, 0.5, 1.02)).isApprox(Vec3(0.2, 0.5, 1.02)));
+}
+
+// Under a hydrostatic pressure plus a linear field k x + q z the wall and dummy layers get the
+// hydrostatic part's continuation and the linear part at their mirror image, rho g (H - z) + k x
+// - q z, to rounding (the fit is first-order: a Shepard mean would lean on the water above the
+// image), so the bottom layer's gradient sees the wall as more of the same water; a solid no
+// fluid particle sees (the third layer, 3 spacings under the bottom one; a wall away from the
+// water) gets 0.
+TEST(ExtrapolatedWall, ContinuesALinearFieldIntoTheWall) {
+  const double rho = 1000, h = 0.5, k = 2000, q = -3000;
+  const Vec3 g(0, 0, -9.81);
+  Particles p;
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j) {
+      const double x = 0.3 + i * kL0, y = 0.3 + j * kL0;
+      for (int m = 0; m < 6; ++m) p.add(Vec3(x, y, (m + 0.5) * kL0), Kind::Fluid);
+      p.add(Vec3(x, y, -0.5 * kL0), Kind::Wall);
+      for (int m = 1; m < 3; ++m) p.add(Vec3(x, y, -(m + 0.5) * kL0), Kind::Dummy);
+    }
+  p.add(Vec3(0.9, 0.9, -0.5 * kL0), Kind::Wall);  // far from the water
+  Lattice l(kL0, 1, kRe);
+  l.parts = p;
+  l.index();
+  for (std::size_t i = 0; i < l.parts.size(); ++i)
+    l.parts.p[i] = l.parts.kind[i] == Kind::Fluid
+                       ? rho * 9.81 * (h - l.parts.pos[i].z()) + k * l.parts.pos[i].x() + q * l.parts.pos[i].z()
+                       : -1.0;
+  CellList cells(Box{Vec3::Constant(-1.0), Vec3::Constant(1.0)}, l.c.w_n.re * 1.05);
+  cells.bin(l.parts.pos);
+  const ExtrapolatedWall wall(Box{Vec3::Zero(), Vec3::Ones()}, true, {});
+  wall.assign(l.parts, l.nl, cells, l.c, {}, rho, g);
+  int checked = 0;
+  for (std::size_t i = 0; i < l.parts.size(); ++i) {
+    const Vec3& x = l.parts.pos[i];
+    if (l.parts.kind[i] == Kind::Fluid) continue;
+    if (x.x() > 0.8 || x.z() < -2 * kL0) {
+      EXPECT_EQ(l.parts.p[i], 0.0) << "z = " << x.z();
+      continue;
+    }
+    // the middle of the patch, where the ghost's neighbourhood is whole in x and y
+    if (std::abs(x.x() - 0.38) > 1e-9 || std::abs(x.y() - 0.38) > 1e-9) continue;
+    EXPECT_NEAR(l.parts.p[i], rho * 9.81 * (h - x.z()) + k * x.x() - q * x.z(), 1e-6) << "z = " << x.z();
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
 }
 
 // The space potential's virtual neighbour: at the scale LevelConstants computes (scale 1), a

@@ -240,7 +240,7 @@ PpeStats Level::solvePressure(double dt) {
     else if (clamp && parts_.p[i] < 0)
       parts_.p[i] = 0.0;
   }
-  m_.wall->assign(parts_, nl_, c_, need_, phys_.density, phys_.gravity);
+  m_.wall->assign(parts_, nl_, cells_, c_, need_, phys_.density, phys_.gravity);
   return st;
 }
 

@@ -19,20 +19,20 @@ struct HeightProbe {
 
 // The modes a scene names by a word. The words, in the order of the enumerators, are in the
 // key table (scene/SceneKeys.cpp), which reads and prints them.
-enum class Gradient { Minimum, Conservative, Difference };   ///< numerics.gradient
-enum class Source { Mixed, HighOrder, HighOrderEcs };        ///< numerics.source
-enum class Shifting { None, Fickian, Optimised };            ///< numerics.shifting
-enum class WallModel { Ppe, Pushing, Neumann };              ///< numerics.wall_pressure
-enum class ObstacleWalls { Lattice, Faces };                 ///< numerics.obstacle_walls
-enum class FreeSurface { Dirichlet, SpacePotential };        ///< numerics.free_surface
-enum class ViscosityForm { Laplacian, Residual, Approach };  ///< numerics.artificial_viscosity_form
-enum class BandGradient { Difference, Conservative };        ///< overlap.gradient
-enum class VirtualNeighbour { Cell, Centroid };              ///< overlap.virtual_neighbour
-enum class Band { Buffer, Paper };                           ///< overlap.band
-enum class OverlapExchange { Flux, Cells };                  ///< overlap.exchange
-enum class OverlapCrossing { Centre, Cube };                 ///< overlap.crossing
-enum class ExchangeCells { Band, Inflow };                   ///< overlap.exchange_cells
-enum class VtkPrecision { Float32, Float64 };                ///< output.vtk_precision
+enum class Gradient { Minimum, Conservative, Difference };     ///< numerics.gradient
+enum class Source { Mixed, HighOrder, HighOrderEcs };          ///< numerics.source
+enum class Shifting { None, Fickian, Optimised };              ///< numerics.shifting
+enum class WallModel { Ppe, Pushing, Neumann, Extrapolated };  ///< numerics.wall_pressure
+enum class ObstacleWalls { Lattice, Faces };                   ///< numerics.obstacle_walls
+enum class FreeSurface { Dirichlet, SpacePotential };          ///< numerics.free_surface
+enum class ViscosityForm { Laplacian, Residual, Approach };    ///< numerics.artificial_viscosity_form
+enum class BandGradient { Difference, Conservative };          ///< overlap.gradient
+enum class VirtualNeighbour { Cell, Centroid };                ///< overlap.virtual_neighbour
+enum class Band { Buffer, Paper };                             ///< overlap.band
+enum class OverlapExchange { Flux, Cells };                    ///< overlap.exchange
+enum class OverlapCrossing { Centre, Cube };                   ///< overlap.crossing
+enum class ExchangeCells { Band, Inflow };                     ///< overlap.exchange_cells
+enum class VtkPrecision { Float32, Float64 };                  ///< output.vtk_precision
 
 /// Bits of output.vtk_fields, the point arrays of a .vtu frame (bit i: the table's i-th word).
 enum VtkField : unsigned {
@@ -128,8 +128,9 @@ struct Numerics {
   /// A of the shifting's diffusion coefficient D = A l0 |u| dt (Skillen et al. 2013).
   double shifting_coefficient = 2.0;
   /// Wall and dummy pressures: "ppe" (wall particles solve the PPE, dummies extrapolate them),
-  /// "pushing" (the same, a wall never pulls) or "neumann" (solid neighbours mirror the fluid's
-  /// pressure hydrostatically) (wall/WallPressure.hpp).
+  /// "pushing" (the same, a wall never pulls), "neumann" (solid neighbours mirror the fluid's
+  /// pressure hydrostatically) or "extrapolated" (each solid the fluid's pressure at its mirror
+  /// image across the face) (wall/WallPressure.hpp).
   WallModel wall_pressure = WallModel::Ppe;
   /// In spacings; > 0: fluid particle centres are kept this far from the tank's and the
   /// obstacles' faces, the velocity into a face removed (wall/WallGuard.hpp); 0: off.

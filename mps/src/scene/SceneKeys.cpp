@@ -146,8 +146,10 @@ std::vector<SceneKey> makeTable() {
        "particle shifting: off; Lind et al. 2012 (not at the surface); tangential at it (Khayyer et al. 2017)"},
       {"numerics.shifting_coefficient", SCENE_FIELD(numerics.shifting_coefficient), nonNegative(), "",
        "A of the shifting's D = A l0 |u| dt (Skillen et al. 2013)"},
-      {"numerics.wall_pressure", SCENE_CHOICE(numerics.wall_pressure, "ppe", "pushing", "neumann"), any(), "",
-       "walls: solve the PPE; the same, never pulling; mirror the fluid's pressure (Neumann)"},
+      {"numerics.wall_pressure", SCENE_CHOICE(numerics.wall_pressure, "ppe", "pushing", "neumann", "extrapolated"),
+       any(), "",
+       "walls: solve the PPE; the same, never pulling; mirror the fluid's pressure (Neumann); the fluid's pressure at "
+       "the mirror image"},
       {"numerics.wall_distance", SCENE_FIELD(numerics.wall_distance), closed(0, 0.5), "spacings",
        "fluid centres kept this far from the walls' faces, velocity into them removed; 0: off"},
       {"numerics.space_potential_scale", SCENE_FIELD(numerics.space_potential_scale), positive(), "",

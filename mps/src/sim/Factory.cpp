@@ -34,7 +34,7 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
                                               n.ppe_coarse_cell, n.ppe_coarse_size);
   m.surface = std::make_unique<AsymmetrySurfaceDetector>(n.surface_threshold, n.surface_density_ratio);
   m.source = makeSourceTerm(n.source, n.gamma);
-  m.wall = makeWallPressure(n.wall_pressure);
+  m.wall = makeWallPressure(n.wall_pressure, scene.tank, scene.open_top, scene.obstacles);
   m.gradient = std::make_unique<PressureGradient>(
       n.gradient, n.gradient_correction, n.gradient_correction_threshold, m.wall->inGradient(),
       scene.density * scene.gravity, n.free_surface == FreeSurface::SpacePotential, n.gradient_reference_ramp,

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "level/Particles.hpp"
+#include "neighbors/CellList.hpp"
 #include "neighbors/NeighborList.hpp"
 #include "operators/LevelConstants.hpp"
 #include "pressure/PressureGradient.hpp"
@@ -23,7 +24,8 @@ class WallPressure {
   /// How the pressure gradient of a fluid particle sees a solid neighbour.
   virtual SolidNeighbours inGradient() const = 0;
   /// After the PPE: the pressures of the wall particles (`wet`: those with a row) and dummies.
-  virtual void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c,
+  /// `cells` is binned at the positions the neighbour lists were built from.
+  virtual void assign(Particles& parts, const NeighborList& nl, const CellList& cells, const LevelConstants& c,
                       const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const = 0;
 };
 
@@ -35,8 +37,8 @@ class DummyLayerWall : public WallPressure {
   bool wallsAreUnknowns() const override { return true; }
   bool mirrorsSolids() const override { return false; }
   SolidNeighbours inGradient() const override { return SolidNeighbours::Value; }
-  void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c, const std::vector<std::uint8_t>& wet,
-              double density, const Vec3& gravity) const override;
+  void assign(Particles& parts, const NeighborList& nl, const CellList& cells, const LevelConstants& c,
+              const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
 };
 
 /// "neumann": the wall satisfies dp/dn = rho g.n. A fluid particle's PPE row and pressure
@@ -51,8 +53,8 @@ class NeumannWall : public WallPressure {
   bool wallsAreUnknowns() const override { return false; }
   bool mirrorsSolids() const override { return true; }
   SolidNeighbours inGradient() const override { return SolidNeighbours::Mirror; }
-  void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c, const std::vector<std::uint8_t>& wet,
-              double density, const Vec3& gravity) const override;
+  void assign(Particles& parts, const NeighborList& nl, const CellList& cells, const LevelConstants& c,
+              const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
 };
 
 /// "pushing": wall particles solve the PPE as in "ppe" (their pressure may be negative, a
@@ -64,11 +66,42 @@ class PushingWall : public WallPressure {
   bool wallsAreUnknowns() const override { return true; }
   bool mirrorsSolids() const override { return false; }
   SolidNeighbours inGradient() const override { return SolidNeighbours::AtLeastMirror; }
-  void assign(Particles& parts, const NeighborList& nl, const LevelConstants& c, const std::vector<std::uint8_t>& wet,
-              double density, const Vec3& gravity) const override;
+  void assign(Particles& parts, const NeighborList& nl, const CellList& cells, const LevelConstants& c,
+              const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
 };
 
-/// numerics.wall_pressure.
-std::unique_ptr<WallPressure> makeWallPressure(WallModel model);
+/// "extrapolated" (the ghost node of English et al. 2022, mDBC, with the Neumann condition of
+/// Adami et al. 2012): every wall or dummy particle j a fluid particle sees takes the pressure
+/// at its mirror image g_j across the wall's face, carried back hydrostatically,
+///   p_j = max(0, a_j),  a_j + b_j.(r - g_j) the fit of p_f + rho g.(r_j - r_f) minimising
+///   sum_f W(|r_f - g_j|) (a_j + b_j.(r_f - g_j) - p_f - rho g.(r_j - r_f))^2
+/// over the fluid particles within r_e of g_j (Shepard's mean where they are too thin to fit a
+/// slope; 0 without any): first-order, so a face's bottom layer is not pushed off the floor by
+/// the fit leaning on the water behind it. The PPE sees the walls as
+/// "neumann" does (dp/dn = rho g.n, no rows of their own); the gradient sees these values, so
+/// that the kernel's part inside the wall continues the fluid's own pressure field (a face's
+/// bottom layer, a film on the floor) instead of the walls' PPE answer.
+class ExtrapolatedWall : public WallPressure {
+ public:
+  ExtrapolatedWall(const Box& tank, bool open_top, std::vector<Box> obstacles)
+      : tank_(tank), open_top_(open_top), obstacles_(std::move(obstacles)) {}
+  bool wallsAreUnknowns() const override { return false; }
+  bool mirrorsSolids() const override { return true; }
+  SolidNeighbours inGradient() const override { return SolidNeighbours::Value; }
+  void assign(Particles& parts, const NeighborList& nl, const CellList& cells, const LevelConstants& c,
+              const std::vector<std::uint8_t>& wet, double density, const Vec3& gravity) const override;
+  /// The mirror image of a solid point across the nearest face of the tank (every face it lies
+  /// beyond: a corner's image is its point reflection) or of the obstacle holding it.
+  Vec3 ghost(const Vec3& x) const;
+
+ private:
+  Box tank_;
+  bool open_top_;
+  std::vector<Box> obstacles_;
+};
+
+/// numerics.wall_pressure; the tank and obstacles serve "extrapolated".
+std::unique_ptr<WallPressure> makeWallPressure(WallModel model, const Box& tank, bool open_top,
+                                               const std::vector<Box>& obstacles);
 
 }  // namespace overmps
