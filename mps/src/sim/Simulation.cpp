@@ -14,6 +14,7 @@
 #include "output/VtkSeries.hpp"
 #include "sim/Factory.hpp"
 #include "sim/RunSummary.hpp"
+#include "wall/ObstacleFace.hpp"
 
 namespace overmps {
 
@@ -135,15 +136,8 @@ double depthPastFace(const Box& tank, const std::vector<Box>& obstacles, const V
   const Vec3 out = (tank.min - x).cwiseMax(x - tank.max).cwiseMax(0.0);
   if (out.squaredNorm() > 0) return out.norm();
   double depth = 0;
-  for (const auto& o : obstacles) {
-    if (!o.containsOpen(x)) continue;
-    double d = INFINITY;
-    for (int a = 0; a < 3; ++a) {
-      if (o.min[a] > tank.min[a]) d = std::min(d, x[a] - o.min[a]);
-      if (o.max[a] < tank.max[a]) d = std::min(d, o.max[a] - x[a]);
-    }
-    depth = std::max(depth, d);
-  }
+  for (const auto& o : obstacles)
+    if (o.containsOpen(x)) depth = std::max(depth, nearestFreeFace(o, tank, x).depth);
   return depth;
 }
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "wall/ObstacleFace.hpp"
+
 namespace overmps {
 
 RegulariseStats WallGuard::apply(RegulariseContext& ctx) const {
@@ -28,21 +30,15 @@ RegulariseStats WallGuard::apply(RegulariseContext& ctx) const {
     }
     // An obstacle: out through the face of least penetration of its box grown by m.
     for (const auto& o : obstacles_) {
-      int axis = -1;
-      double best = INFINITY, to = 0;
-      for (int a = 0; a < 3; ++a) {
-        const double lo = o.min[a] - m, hi = o.max[a] + m;
-        if (!(p[a] > lo && p[a] < hi)) {
-          axis = -2;
-          break;
-        }
-        // A face on the tank's boundary (the box standing on the floor) is no way out.
-        if (o.min[a] > tank_.min[a] && p[a] - lo < best) best = p[a] - lo, axis = a, to = lo;
-        if (o.max[a] < tank_.max[a] && hi - p[a] < best) best = hi - p[a], axis = a, to = hi;
-      }
-      if (axis < 0) continue;
-      const bool low = to < o.min[axis];
-      p[axis] = to;
+      Box grown = o;
+      grown.min.array() -= m;
+      grown.max.array() += m;
+      if (!grown.containsOpen(p)) continue;
+      const ObstacleFace face = nearestFreeFace(o, tank_, p, m);
+      if (face.axis < 0) continue;
+      const int axis = face.axis;
+      const bool low = face.at < o.min[axis];
+      p[axis] = face.at;
       u[axis] = low ? std::min(u[axis], 0.0) : std::max(u[axis], 0.0);
       moved = true;
     }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "wall/ObstacleFace.hpp"
+
 namespace overmps {
 namespace {
 
@@ -71,14 +73,8 @@ Vec3 ExtrapolatedWall::ghost(const Vec3& x) const {
   if (beyond) return g;
   for (const auto& o : obstacles_) {
     if (!o.contains(x)) continue;
-    int axis = -1;
-    double best = INFINITY, face = 0;
-    for (int a = 0; a < 3; ++a) {
-      // a face on the tank's boundary (the box standing on the floor) has no fluid beyond it
-      if (o.min[a] > tank_.min[a] && x[a] - o.min[a] < best) best = x[a] - o.min[a], axis = a, face = o.min[a];
-      if (o.max[a] < tank_.max[a] && o.max[a] - x[a] < best) best = o.max[a] - x[a], axis = a, face = o.max[a];
-    }
-    if (axis >= 0) g[axis] = 2 * face - x[axis];
+    const ObstacleFace face = nearestFreeFace(o, tank_, x);
+    if (face.axis >= 0) g[face.axis] = 2 * face.at - x[face.axis];
     return g;
   }
   return g;
