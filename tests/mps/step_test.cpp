@@ -147,3 +147,34 @@ TEST(TimeScaleCorrection, TheImpactPressureDoesNotGrowAsTheStepShrinks) {
   EXPECT_LT(on, 1.0) << "with it the halved step does not raise the impact";
   EXPECT_GT(impact(40, 5e-4), 0.0);
 }
+
+// numerics.artificial_viscosity_laplacian: the Laplacian (7) beside a form of its own. With the
+// form's alpha 0 the step is the Laplacian form's to the byte; beside the approach form it
+// takes energy of its own (the sum of the two dampings takes more than either alone).
+TEST(ArtificialViscosity, TheLaplacianBesideAFormAddsItsOwnDamping) {
+  // the particles' state after the steps (a checkpoint also holds the scene, which differs)
+  using Motion = std::pair<std::vector<Vec3>, std::vector<Vec3>>;
+  const auto run = [](std::vector<std::string> keys, Motion* st = nullptr) {
+    keys.insert(keys.end(), {"resolution.spacing=0.05", "output.vtk_interval=0"});
+    Simulation sim(loadScene(std::string(OVERMPS_CASES) + "/kleefsman-uni-coarse.yaml", keys));
+    for (int k = 0; k < 40; ++k) EXPECT_TRUE(sim.step(1e-3)) << "step " << k;
+    if (st) *st = {sim.coarse().particles().pos, sim.coarse().particles().vel};
+    return sim.stats().energy.viscous;
+  };
+  Motion lap, beside;
+  run({"numerics.artificial_viscosity=0.2"}, &lap);
+  run({"numerics.artificial_viscosity_form=approach", "numerics.artificial_viscosity=0",
+       "numerics.artificial_viscosity_laplacian=0.2"},
+      &beside);
+  EXPECT_TRUE(lap == beside) << "the Laplacian beside a form of alpha 0 is the Laplacian form";
+
+  const std::string approach = "numerics.artificial_viscosity_form=approach";
+  const double own = run({approach, "numerics.artificial_viscosity=0.8"});
+  const double lapOnly = run({"numerics.artificial_viscosity=0.1"});
+  const double both =
+      run({approach, "numerics.artificial_viscosity=0.8", "numerics.artificial_viscosity_laplacian=0.1"});
+  EXPECT_LT(own, 0.0);
+  EXPECT_LT(lapOnly, 0.0);
+  EXPECT_LT(both, own) << "the Laplacian beside the approach form takes energy of its own";
+  EXPECT_LT(both, lapOnly);
+}

@@ -126,14 +126,16 @@ std::pair<double, double> Level::explicitStep(double dt) {
   const std::size_t n = parts_.size();
   listParticles(false);  // births and removals since the last build change the indices
   dv_.resize(n);
-  // Artificial viscosity on the scale of the particles, nu_a = alpha l0 sqrt(|g| l0), with the
-  // walls or among fluid particles only.
-  const double nuA = num_.artificial_viscosity * c_.l0 * std::sqrt(phys_.gravity.norm() * c_.l0);
-  const bool ownForm = m_.viscosity != nullptr;  // not the Laplacian: the form has its wall terms
+  // Artificial viscosity on the scale of the particles, nu_a = alpha l0 sqrt(|g| l0): a form
+  // of its own (m_.viscosity, with its wall terms) and/or the Laplacian (7), the latter with
+  // the walls, along their normal only, or among fluid particles only.
+  const auto nuOf = [&](double alpha) { return alpha * c_.l0 * std::sqrt(phys_.gravity.norm() * c_.l0); };
+  const bool ownForm = m_.viscosity != nullptr;
+  const double nuLap = (ownForm ? 0.0 : nuOf(num_.artificial_viscosity)) + nuOf(num_.artificial_viscosity_laplacian);
   const bool slip = num_.artificial_viscosity_at_walls && num_.artificial_viscosity_wall_slip;
-  const bool atWalls = num_.artificial_viscosity_at_walls && !ownForm && !slip;
-  const double nu = phys_.viscosity + (atWalls ? nuA : 0.0);
-  const bool viscous = (nu > 0 || nuA > 0) && nl_.start.size() == n + 1;
+  const bool atWalls = num_.artificial_viscosity_at_walls && !slip;
+  const double nu = phys_.viscosity + (atWalls ? nuLap : 0.0);
+  const bool viscous = (nu > 0 || nuLap > 0 || ownForm) && nl_.start.size() == n + 1;
   const long nf = long(fluidIdx_.size());
   double work = 0, de = 0;
 #pragma omp parallel for schedule(static) reduction(+ : work)
@@ -142,11 +144,9 @@ std::pair<double, double> Level::explicitStep(double dt) {
     Vec3 a = phys_.gravity;
     if (viscous) {
       Vec3 av = nu * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
-      if (ownForm)
-        av += m_.viscosity->accel(parts_, nl_, c_, i);
-      else if (nuA > 0 && !atWalls)
-        av += nuA * ops::laplacianAmongFluid(parts_, parts_.vel, nl_, c_, i);
-      if (slip && nuA > 0 && !ownForm) av += nuA * viscosity::wallSlipTerm(parts_, nl_, c_, i);
+      if (ownForm) av += m_.viscosity->accel(parts_, nl_, c_, i);
+      if (nuLap > 0 && !atWalls) av += nuLap * ops::laplacianAmongFluid(parts_, parts_.vel, nl_, c_, i);
+      if (slip && nuLap > 0) av += nuLap * viscosity::wallSlipTerm(parts_, nl_, c_, i);
       a += av;
       work += (parts_.vel[i] + 0.5 * dt * a).dot(dt * av);
     }

@@ -180,6 +180,10 @@ struct Numerics {
   /// only (viscosity/ApproachViscosity.hpp); artificial_viscosity_at_walls adds the Laplacian's
   /// wall terms to the first two, the approach form's own to the third.
   ViscosityForm artificial_viscosity_form = ViscosityForm::Laplacian;
+  /// alpha of a Laplacian (7) artificial viscosity beside a form of its own (approach,
+  /// residual), its wall terms as artificial_viscosity_at_walls and _wall_slip say; with the
+  /// Laplacian form it adds to artificial_viscosity. 0: none (docs/validation.md, "Both dampings").
+  double artificial_viscosity_laplacian = 0.0;
 };
 
 /// A region of interest with finer particles (section 3 of the paper).

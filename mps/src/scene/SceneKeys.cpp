@@ -172,6 +172,10 @@ std::vector<SceneKey> makeTable() {
        SCENE_CHOICE(numerics.artificial_viscosity_form, "laplacian", "residual", "approach"), any(), "",
        "the artificial viscosity's operator: the Laplacian; the Laplacian of the residual of a linear fit of u; "
        "approaching pairs only, along their line (Monaghan 1992)"},
+      {"numerics.artificial_viscosity_laplacian", SCENE_FIELD(numerics.artificial_viscosity_laplacian), nonNegative(),
+       "",
+       "alpha of a Laplacian artificial viscosity beside the form's own, with the walls as "
+       "artificial_viscosity_at_walls and _wall_slip say; 0: none"},
       {"numerics.free_surface", SCENE_CHOICE(numerics.free_surface, "dirichlet", "space_potential"), any(), "",
        "p = 0 on flagged surface particles; every particle in the PPE, a virtual p = 0 neighbour for missing weight"},
 
