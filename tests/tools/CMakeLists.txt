@@ -20,3 +20,7 @@ set_tests_properties(tools.front_profiles PROPERTIES LABELS tools TIMEOUT 60)
 add_test(NAME tools.run_figures_history
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_figures_history_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(tools.run_figures_history PROPERTIES LABELS tools TIMEOUT 60)
+# tools/run-figures ripple on a made-up gauge with a known ripple (a second).
+add_test(NAME tools.run_figures_ripple
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_figures_ripple_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(tools.run_figures_ripple PROPERTIES LABELS tools TIMEOUT 60)
