@@ -4,7 +4,7 @@
 add_executable(mps_unit_tests
   kernel_operators_test.cpp neighbors_test.cpp surface_test.cpp scene_test.cpp vtk_test.cpp
   ppe_test.cpp geometry_test.cpp overlap_test.cpp threads_test.cpp step_test.cpp
-  numerics_test.cpp)
+  numerics_test.cpp probes_test.cpp)
 target_link_libraries(mps_unit_tests PRIVATE overmps_core overmps_test_support GTest::gtest_main)
 target_compile_definitions(mps_unit_tests PRIVATE OVERMPS_CASES="${CMAKE_SOURCE_DIR}/mps/cases")
 gtest_discover_tests(mps_unit_tests PROPERTIES LABELS mps)

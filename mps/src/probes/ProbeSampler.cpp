@@ -6,7 +6,10 @@
 namespace overmps {
 
 ProbeSampler::ProbeSampler(const Scene& scene)
-    : pressure_(scene.pressure_probes), height_(scene.height_probes), radius_(scene.numerics.probe_radius) {
+    : pressure_(scene.pressure_probes),
+      height_(scene.height_probes),
+      radius_(scene.numerics.probe_radius),
+      width_(scene.numerics.height_gauge_width) {
   if (scene.overlap) fine_region_ = scene.overlap->region;
 }
 
@@ -34,16 +37,17 @@ double ProbeSampler::pressureAt(const Level& level, const Vec3& x) const {
 double ProbeSampler::heightAt(const Level& level, double x, double y, double zmin, double zmax) const {
   const auto& parts = level.particles();
   const double l0 = level.spacing();
+  const double b = width_ * l0;
   double h = 0;
   for (std::size_t j = 0; j < parts.size(); ++j) {
     if (parts.kind[j] != Kind::Fluid || parts.pos[j].z() < zmin || parts.pos[j].z() >= zmax) continue;
-    const double tx = 1.0 - std::abs(parts.pos[j].x() - x) / l0;
+    const double tx = 1.0 - std::abs(parts.pos[j].x() - x) / b;
     if (tx <= 0) continue;
-    const double ty = 1.0 - std::abs(parts.pos[j].y() - y) / l0;
+    const double ty = 1.0 - std::abs(parts.pos[j].y() - y) / b;
     if (ty <= 0) continue;
     h += tx * ty;
   }
-  return h * l0;
+  return h * (l0 / (width_ * width_));
 }
 
 void ProbeSampler::sample(const std::vector<const Level*>& levels, std::vector<double>& out) const {

@@ -14,9 +14,12 @@ namespace overmps {
 ///      p(x) = sum_j p_j W(|r_j - x|) / sum_j W(|r_j - x|)   (0 when no particle is near).
 ///    Wall particles carry the PPE pressure on the solid face, where pressure sensors sit.
 ///  - Height probe: the water volume per unit area above (x, y), by cloud-in-cell weights:
-///      h(x, y) = sum_fluid l0^3 T(x_j - x) T(y_j - y),   T(s) = max(0, 1 - |s|/l0) / l0,
-///    which is exact (N_z l0) for a resting lattice column wherever the gauge sits between
-///    particles, and, like a wire gauge, sees every particle above the point.
+///      h(x, y) = sum_fluid l0^3 T(x_j - x) T(y_j - y),   T(s) = max(0, 1 - |s|/b) / b,
+///    b = height_gauge_width l0, which is exact (N_z l0) for a resting lattice column wherever
+///    the gauge sits between particles (b a whole number of spacings), and, like a wire gauge,
+///    sees every particle above the point. On a lattice the flow has stretched past the gauge
+///    it ripples at u / spacing; a wider b averages that out (its footprint must stay clear of
+///    the walls).
 class ProbeSampler {
  public:
   ProbeSampler(const Scene& scene);
@@ -33,6 +36,7 @@ class ProbeSampler {
   std::vector<PressureProbe> pressure_;
   std::vector<HeightProbe> height_;
   double radius_;  // in spacings
+  double width_;   // in spacings
   std::optional<Box> fine_region_;
 };
 

@@ -86,7 +86,12 @@ struct Numerics {
   /// hundreds within 0.1 s; the dam break at 0.04 m loses a few (README "Stability limits").
   double max_lost_fraction = 0.01;
   double probe_radius = 2.1;  ///< in spacings; Shepard mean of particle pressures for a probe
-  int sort_interval = 20;     ///< steps between reorderings of the particles by cell
+  /// Half-width of a height gauge's cloud-in-cell footprint, in spacings (probes/ProbeSampler.hpp):
+  /// a whole number is exact on a resting lattice; a wider footprint averages out the ripple of
+  /// a lattice the flow has stretched as it moves past the gauge (docs/validation.md, "Both
+  /// dampings", the ripple on H4).
+  double height_gauge_width = 1.0;
+  int sort_interval = 20;  ///< steps between reorderings of the particles by cell
   /// Pressure gradient: "minimum" (p_i replaced by the neighbourhood's minimum, Koshizuka &
   /// Oka 1996), "conservative" (eq. 5 of the paper) or "difference" (eq. 4). Eq. (5) is a pair
   /// repulsion 2P W(r)/r under which the cubic lattice has growing shear modes that the PPE

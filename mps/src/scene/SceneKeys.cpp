@@ -126,6 +126,8 @@ std::vector<SceneKey> makeTable() {
        "more than this fraction of the fluid through walls: the run diverged (exit 3)"},
       {"numerics.probe_radius", SCENE_FIELD(numerics.probe_radius), closed(0.5, 8), "spacings",
        "radius of a pressure probe's Shepard mean"},
+      {"numerics.height_gauge_width", SCENE_FIELD(numerics.height_gauge_width), closed(1, 8), "spacings",
+       "half-width of a height gauge's cloud-in-cell footprint"},
       {"numerics.sort_interval", SCENE_FIELD(numerics.sort_interval), closed(0, 1e6), "steps",
        "steps between reorderings of the particles by cell; 0: never"},
       {"numerics.gradient", SCENE_CHOICE(numerics.gradient, "minimum", "conservative", "difference"), any(), "",
