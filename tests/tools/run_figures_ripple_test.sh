@@ -26,7 +26,8 @@ PY
 "$src/tools/run-figures" ripple "$tmp/rippled" --exp "$tmp/exp.dat" >"$tmp/ripple.md" 2>&1 ||
     { bad "run-figures ripple: exit $?"; cat "$tmp/ripple.md"; }
 grep -E '^\| rippled \| 3\.5 \| 5\.0 \| 200 \| 0\.4000 \([+-]0\.0%\) \|$' "$tmp/ripple.md" >/dev/null &&
-    ok "the ripple's RMS, largest and sign changes (a 10 ms period), the level's 50 ms mean" || bad "ripple: $(cat "$tmp/ripple.md")"
+    ok "the ripple's RMS, largest and sign changes (a 10 ms period), the level's 50 ms mean" ||
+    bad "ripple: $(cat "$tmp/ripple.md")"
 grep -F '| measurement | 0.0 | 0.0 |' "$tmp/ripple.md" >/dev/null &&
     ok "a measurement without a ripple" || bad "ripple's measurement row: $(cat "$tmp/ripple.md")"
 "$src/tools/run-figures" ripple "$tmp/rippled" --exp "$tmp/exp.dat" --probe H9 >/dev/null 2>&1 &&
