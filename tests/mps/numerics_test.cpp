@@ -12,6 +12,7 @@
 #include "regularisation/ParticleShifting.hpp"
 #include "support/lattice.hpp"
 #include "viscosity/ApproachViscosity.hpp"
+#include "viscosity/ClosingViscosity.hpp"
 #include "viscosity/ResidualViscosity.hpp"
 #include "viscosity/WallSlip.hpp"
 #include "wall/WallGuard.hpp"
@@ -517,4 +518,65 @@ TEST(ApproachViscosity, DampsClosingPairsAndLeavesShearAndExpansionAlone) {
   move(Vec3(0.0, 0.0, -0.5));
   EXPECT_GT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).z(), 0.01);
   EXPECT_EQ(ApproachViscosity(nu, false).accel(lat.parts, lat.nl, lat.c, lat.centre), Vec3::Zero());
+}
+
+// The closing form: where every pair approaches it is the Laplacian; a shear and an expansion on
+// a full neighbourhood and a front stretching toward its tip feel nothing; a kicked particle is
+// slowed by the pairs it runs into, across their line too (the whole kick's direction, as the
+// Laplacian, about half its amount), its neighbours taking the opposite momentum; over a floor
+// moving into it is damped, leaving it is free, sliding along it is braked by the wall
+// particles ahead unless the wall slips.
+TEST(ClosingViscosity, IsTheLaplacianOfApproachingPairsOnly) {
+  Lattice lat(kL0, 3, kRe);
+  const Vec3 o = lat.parts.pos[lat.centre];
+  const double nu = 1e-3;
+  const ClosingViscosity visc(nu, true, false);
+  auto field = [&](auto f) {
+    for (std::size_t i = 0; i < lat.parts.size(); ++i) lat.parts.vel[i] = f(lat.parts.pos[i] - o);
+  };
+  auto lap = [&](const auto& l) { return Vec3(nu * ops::laplacian(l.parts.pos, l.parts.vel, l.nl, l.c, l.centre)); };
+  // a compression with a curvature: every pair closes (30 |r|^2 > 100 |r|^3 within re)
+  field([](const Vec3& d) { return Vec3(-30.0 * d + Vec3(100.0 * d.z() * d.z(), 0.0, 0.0)); });
+  const Vec3 squeezed = visc.accel(lat.parts, lat.nl, lat.c, lat.centre);
+  EXPECT_GT(lap(lat).norm(), 0.1);
+  EXPECT_NEAR((squeezed - lap(lat)).norm(), 0.0, 1e-9 * lap(lat).norm());
+  field([](const Vec3& d) { return Vec3(50.0 * d.z(), 0.0, 0.0); });  // shear
+  EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
+  field([](const Vec3& d) { return Vec3(30.0 * d); });  // expansion
+  EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
+  Lattice half(kL0, 3, kRe, 0);
+  for (std::size_t i = 0; i < half.parts.size(); ++i)
+    half.parts.vel[i] = Vec3(0.0, 0.0, 3.0 + 40.0 * (half.parts.pos[i] - half.parts.pos[half.centre]).z());
+  EXPECT_GT(lap(half).norm(), 1.0);
+  EXPECT_LT(visc.accel(half.parts, half.nl, half.c, half.centre).norm(), 1e-9);
+
+  field([](const Vec3&) { return Vec3::Zero(); });
+  const Vec3 kick(0.5, -0.2, 0.3);
+  lat.parts.vel[lat.centre] = kick;
+  const Vec3 damp = visc.accel(lat.parts, lat.nl, lat.c, lat.centre);
+  const Vec3 lapKick = lap(lat);
+  EXPECT_NEAR(damp.normalized().dot(-kick.normalized()), 1.0, 1e-9) << "along the kick, not only along pair lines";
+  EXPECT_GT(damp.norm(), 0.3 * lapKick.norm());
+  EXPECT_LT(damp.norm(), 0.5 * lapKick.norm());
+  Vec3 others = Vec3::Zero();
+  for (auto j : lat.nl.of(lat.centre)) others += visc.accel(lat.parts, lat.nl, lat.c, j);
+  EXPECT_NEAR((others + damp).norm(), 0.0, 1e-9 * damp.norm());
+
+  for (std::size_t i = 0; i < lat.parts.size(); ++i)
+    if (lat.parts.pos[i].z() < -0.5 * kL0) lat.parts.kind[i] = Kind::Wall;
+  auto move = [&](const Vec3& u) {
+    for (std::size_t i = 0; i < lat.parts.size(); ++i)
+      lat.parts.vel[i] = lat.parts.kind[i] == Kind::Fluid ? u : Vec3::Zero();
+  };
+  const ClosingViscosity slip(nu, true, true);
+  move(Vec3(1.0, 0.0, 0.0));
+  EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).x(), -0.01) << "no-slip: the wall ahead brakes";
+  EXPECT_LT(slip.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
+  move(Vec3(0.0, 0.0, 0.5));
+  EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
+  move(Vec3(0.0, 0.0, -0.5));
+  EXPECT_GT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).z(), 0.01);
+  EXPECT_NEAR(slip.accel(lat.parts, lat.nl, lat.c, lat.centre).z(),
+              visc.accel(lat.parts, lat.nl, lat.c, lat.centre).z(), 1e-9);
+  EXPECT_EQ(ClosingViscosity(nu, false, false).accel(lat.parts, lat.nl, lat.c, lat.centre), Vec3::Zero());
 }

@@ -19,20 +19,20 @@ struct HeightProbe {
 
 // The modes a scene names by a word. The words, in the order of the enumerators, are in the
 // key table (scene/SceneKeys.cpp), which reads and prints them.
-enum class Gradient { Minimum, Conservative, Difference };     ///< numerics.gradient
-enum class Source { Mixed, HighOrder, HighOrderEcs };          ///< numerics.source
-enum class Shifting { None, Fickian, Optimised };              ///< numerics.shifting
-enum class WallModel { Ppe, Pushing, Neumann, Extrapolated };  ///< numerics.wall_pressure
-enum class ObstacleWalls { Lattice, Faces };                   ///< numerics.obstacle_walls
-enum class FreeSurface { Dirichlet, SpacePotential };          ///< numerics.free_surface
-enum class ViscosityForm { Laplacian, Residual, Approach };    ///< numerics.artificial_viscosity_form
-enum class BandGradient { Difference, Conservative };          ///< overlap.gradient
-enum class VirtualNeighbour { Cell, Centroid };                ///< overlap.virtual_neighbour
-enum class Band { Buffer, Paper };                             ///< overlap.band
-enum class OverlapExchange { Flux, Cells };                    ///< overlap.exchange
-enum class OverlapCrossing { Centre, Cube };                   ///< overlap.crossing
-enum class ExchangeCells { Band, Inflow };                     ///< overlap.exchange_cells
-enum class VtkPrecision { Float32, Float64 };                  ///< output.vtk_precision
+enum class Gradient { Minimum, Conservative, Difference };            ///< numerics.gradient
+enum class Source { Mixed, HighOrder, HighOrderEcs };                 ///< numerics.source
+enum class Shifting { None, Fickian, Optimised };                     ///< numerics.shifting
+enum class WallModel { Ppe, Pushing, Neumann, Extrapolated };         ///< numerics.wall_pressure
+enum class ObstacleWalls { Lattice, Faces };                          ///< numerics.obstacle_walls
+enum class FreeSurface { Dirichlet, SpacePotential };                 ///< numerics.free_surface
+enum class ViscosityForm { Laplacian, Residual, Approach, Closing };  ///< numerics.artificial_viscosity_form
+enum class BandGradient { Difference, Conservative };                 ///< overlap.gradient
+enum class VirtualNeighbour { Cell, Centroid };                       ///< overlap.virtual_neighbour
+enum class Band { Buffer, Paper };                                    ///< overlap.band
+enum class OverlapExchange { Flux, Cells };                           ///< overlap.exchange
+enum class OverlapCrossing { Centre, Cube };                          ///< overlap.crossing
+enum class ExchangeCells { Band, Inflow };                            ///< overlap.exchange_cells
+enum class VtkPrecision { Float32, Float64 };                         ///< output.vtk_precision
 
 /// Bits of output.vtk_fields, the point arrays of a .vtu frame (bit i: the table's i-th word).
 enum VtkField : unsigned {
@@ -182,8 +182,10 @@ struct Numerics {
   /// The artificial viscosity's operator: "laplacian" (7), or "residual", among fluid
   /// particles the Laplacian of what a fitted linear velocity field leaves, which does not drag
   /// a surge front (viscosity/ResidualViscosity.hpp), or "approach", between approaching pairs
-  /// only (viscosity/ApproachViscosity.hpp); artificial_viscosity_at_walls adds the Laplacian's
-  /// wall terms to the first two, the approach form's own to the third.
+  /// only (viscosity/ApproachViscosity.hpp), or "closing", the Laplacian's terms of approaching
+  /// pairs only (viscosity/ClosingViscosity.hpp); artificial_viscosity_at_walls adds the
+  /// Laplacian's wall terms to the first two, the approach form's own to the third, the
+  /// closing pairs' (slip as _wall_slip says) to the fourth.
   ViscosityForm artificial_viscosity_form = ViscosityForm::Laplacian;
   /// alpha of a Laplacian (7) artificial viscosity beside a form of its own (approach,
   /// residual), its wall terms as artificial_viscosity_at_walls and _wall_slip say; with the

@@ -171,9 +171,9 @@ std::vector<SceneKey> makeTable() {
       {"numerics.artificial_viscosity_wall_slip", SCENE_FIELD(numerics.artificial_viscosity_wall_slip), any(), "",
        "its wall terms damp only the velocity along the wall's normal (free slip, Adami et al. 2012)"},
       {"numerics.artificial_viscosity_form",
-       SCENE_CHOICE(numerics.artificial_viscosity_form, "laplacian", "residual", "approach"), any(), "",
+       SCENE_CHOICE(numerics.artificial_viscosity_form, "laplacian", "residual", "approach", "closing"), any(), "",
        "the artificial viscosity's operator: the Laplacian; the Laplacian of the residual of a linear fit of u; "
-       "approaching pairs only, along their line (Monaghan 1992)"},
+       "approaching pairs only, along their line (Monaghan 1992); the Laplacian's terms of approaching pairs only"},
       {"numerics.artificial_viscosity_laplacian", SCENE_FIELD(numerics.artificial_viscosity_laplacian), nonNegative(),
        "",
        "alpha of a Laplacian artificial viscosity beside the form's own, with the walls as "

@@ -7,6 +7,7 @@
 #include "regularisation/Regulariser.hpp"
 #include "surface/AsymmetrySurfaceDetector.hpp"
 #include "viscosity/ApproachViscosity.hpp"
+#include "viscosity/ClosingViscosity.hpp"
 #include "viscosity/ResidualViscosity.hpp"
 
 namespace overmps {
@@ -46,6 +47,9 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
         std::make_unique<ResidualViscosity>(nuA, n.artificial_viscosity_at_walls, n.artificial_viscosity_wall_slip);
   if (n.artificial_viscosity_form == ViscosityForm::Approach && nuA > 0)
     m.viscosity = std::make_unique<ApproachViscosity>(nuA, n.artificial_viscosity_at_walls);
+  if (n.artificial_viscosity_form == ViscosityForm::Closing && nuA > 0)
+    m.viscosity =
+        std::make_unique<ClosingViscosity>(nuA, n.artificial_viscosity_at_walls, n.artificial_viscosity_wall_slip);
   return std::make_unique<Level>(generateParticles(g), spacing,
                                  Level::Physics{scene.density, scene.viscosity, scene.gravity}, n,
                                  levelBounds(scene, spacing), std::move(m));
