@@ -188,7 +188,7 @@ struct Numerics {
   /// closing pairs' (slip as _wall_slip says) to the fourth.
   ViscosityForm artificial_viscosity_form = ViscosityForm::Laplacian;
   /// alpha of a Laplacian (7) artificial viscosity beside a form of its own (approach,
-  /// residual), its wall terms as artificial_viscosity_at_walls and _wall_slip say; with the
+  /// residual, closing), its wall terms as artificial_viscosity_at_walls and _wall_slip say; with the
   /// Laplacian form it adds to artificial_viscosity. 0: none (docs/validation.md, "Both dampings").
   double artificial_viscosity_laplacian = 0.0;
 };

@@ -13,8 +13,9 @@ namespace overmps {
 /// an impact, is damped as the Laplacian damps it, along the pair's line and across it.
 /// The switch depends on the pair alone, so the sum stays pairwise antisymmetric (momentum is
 /// conserved among fluid particles). With `walls`, a wall or dummy neighbour w takes part with
-/// u_iw = u_w - u_i, or with `slip` its part along the wall's normal at i only
-/// (viscosity/WallSlip.hpp), in both cases only while i moves into the wall.
+/// u_iw = u_w - u_i while i approaches w (sliding along a floor meets the wall particles ahead),
+/// or with `slip` with its part along the wall's normal at i only (viscosity/WallSlip.hpp),
+/// that is only while i moves into the wall.
 class ClosingViscosity final : public ArtificialViscosity {
  public:
   ClosingViscosity(double nu, bool walls, bool slip) : nu_(nu), walls_(walls), slip_(slip) {}
