@@ -2,6 +2,8 @@
 # which spans it: the front and its timings at H3, H2 and the P1 onset, at a tenth of the 3-D
 # cost, so that they can be followed to spacings the 3-D tank cannot afford (docs/validation.md,
 # "The front against the spacing"). At 0.04 m it gives the 3-D run's H3 and H2 arrivals.
+# Below 0.04 m make it 8 spacings wide or more: 4 spacings wide (0.08 m here) its front runs
+# 7-9 ms early at 0.02 m (docs/validation.md, "The slab's width").
 # Side walls: the artificial viscosity damps only motion into them (its wall friction would
 # brake the slab as a whole); the physical viscosity keeps its no-slip walls.
 name: kleefsman-slab
