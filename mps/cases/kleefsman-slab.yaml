@@ -1,9 +1,10 @@
 # The MARIN dam break (kleefsman-uni-coarse.yaml) cut to a slab 0.08 m wide through the box,
 # which spans it: the front and its timings at H3, H2 and the P1 onset, at a tenth of the 3-D
 # cost, so that they can be followed to spacings the 3-D tank cannot afford (docs/validation.md,
-# "The front against the spacing"). At 0.04 m it gives the 3-D run's H3 and H2 arrivals.
-# Below 0.04 m make it 8 spacings wide or more: 4 spacings wide (0.08 m here) its front runs
-# 7-9 ms early at 0.02 m (docs/validation.md, "The slab's width").
+# "The front against the spacing"). At 0.04 m it gives the 3-D run's onset and H2 within 1 ms
+# (H3 7 ms early). Below 0.04 m make it 8 spacings wide (within 5 ms of 3-D): 4 spacings wide
+# (0.08 m here) its onset and H2 run 9 and 7 ms ahead of the 3-D run's at 0.02 m and 0.5 ms, 12
+# and 11 at its own step (docs/validation.md, "The slab's width").
 # Side walls: the artificial viscosity damps only motion into them (its wall friction would
 # brake the slab as a whole); the physical viscosity keeps its no-slip walls.
 name: kleefsman-slab
