@@ -32,6 +32,40 @@ std::vector<double> source(const SourceTerm& s, const Lattice& l, double dt) {
   s.compute(SourceInput{l.parts, l.nl, l.c, l.w, l.all, unknown, dt, 1000.0}, out);
   return out;
 }
+
+/// Sets every particle's velocity to f(its position less the centre's).
+template <class F>
+void setField(Lattice& l, F f) {
+  const Vec3 o = l.parts.pos[l.centre];
+  for (std::size_t i = 0; i < l.parts.size(); ++i) l.parts.vel[i] = f(l.parts.pos[i] - o);
+}
+
+/// The tip of a front stretching toward it: the top of a half lattice (k <= 0), u_z growing
+/// toward the top, which the Laplacian drags.
+Lattice stretchingFront() {
+  Lattice half(kL0, 3, kRe, 0);
+  setField(half, [](const Vec3& d) { return Vec3(0.0, 0.0, 3.0 + 40.0 * d.z()); });
+  return half;
+}
+
+/// Water over a floor: the lattice's lower half (z < -l0/2) made wall.
+void floorUnder(Lattice& l) {
+  for (std::size_t i = 0; i < l.parts.size(); ++i)
+    if (l.parts.pos[i].z() < -0.5 * kL0) l.parts.kind[i] = Kind::Wall;
+}
+
+/// Every fluid particle moving at u, the walls at rest.
+void moveFluid(Lattice& l, const Vec3& u) {
+  for (std::size_t i = 0; i < l.parts.size(); ++i) l.parts.vel[i] = l.parts.kind[i] == Kind::Fluid ? u : Vec3::Zero();
+}
+
+/// What the centre's neighbours take from a viscosity form: sum over j of a_j.
+template <class V>
+Vec3 neighboursTake(const V& visc, const Lattice& l) {
+  Vec3 sum = Vec3::Zero();
+  for (auto j : l.nl.of(l.centre)) sum += visc.accel(l.parts, l.nl, l.c, j);
+  return sum;
+}
 }  // namespace
 
 TEST(Kernel, DerivativeMatchesFiniteDifferences) {
@@ -411,11 +445,7 @@ TEST(SpacePotential, LatticeScalePutsTheSurfaceHalfASpacingAboveTheTopLayer) {
 TEST(ResidualViscosity, LeavesALinearFieldAloneAtASurfaceWhereTheLaplacianDragsIt) {
   // The top layer of a half lattice: a one-sided neighbourhood, as at a surge front.
   Lattice lat(kL0, 3, kRe, 0);
-  const Vec3 o = lat.parts.pos[lat.centre];
-  for (std::size_t i = 0; i < lat.parts.size(); ++i) {
-    const Vec3 d = lat.parts.pos[i] - o;
-    lat.parts.vel[i] = Vec3(3.0 + 40.0 * d.x() + 25.0 * d.z(), -10.0 * d.y(), 15.0 * d.z());
-  }
+  setField(lat, [](const Vec3& d) { return Vec3(3.0 + 40.0 * d.x() + 25.0 * d.z(), -10.0 * d.y(), 15.0 * d.z()); });
   const double nu = 1e-3;
   const ResidualViscosity visc(nu, true);  // fluid only here: walls change nothing
   const Vec3 lap = nu * ops::laplacian(lat.parts.pos, lat.parts.vel, lat.nl, lat.c, lat.centre);
@@ -438,12 +468,8 @@ TEST(ResidualViscosity, LeavesALinearFieldAloneAtASurfaceWhereTheLaplacianDragsI
 // damp it alike; the residual form takes the same wall terms.
 TEST(WallSlipViscosity, BrakesNothingAlongTheWallAndDampsMotionIntoIt) {
   Lattice lat(kL0, 3, kRe);
-  for (std::size_t i = 0; i < lat.parts.size(); ++i)
-    if (lat.parts.pos[i].z() < -0.5 * kL0) lat.parts.kind[i] = Kind::Wall;
-  auto move = [&](const Vec3& u) {
-    for (std::size_t i = 0; i < lat.parts.size(); ++i)
-      lat.parts.vel[i] = lat.parts.kind[i] == Kind::Fluid ? u : Vec3::Zero();
-  };
+  floorUnder(lat);
+  auto move = [&](const Vec3& u) { moveFluid(lat, u); };
   auto noslip = [&] {  // the Laplacian's wall terms of (7)
     return Vec3(ops::laplacian(lat.parts.pos, lat.parts.vel, lat.nl, lat.c, lat.centre) -
                 ops::laplacianAmongFluid(lat.parts, lat.parts.vel, lat.nl, lat.c, lat.centre));
@@ -476,24 +502,17 @@ TEST(WallSlipViscosity, BrakesNothingAlongTheWallAndDampsMotionIntoIt) {
 // free, moving into it is damped.
 TEST(ApproachViscosity, DampsClosingPairsAndLeavesShearAndExpansionAlone) {
   Lattice lat(kL0, 3, kRe);
-  const Vec3 o = lat.parts.pos[lat.centre];
   const double nu = 1e-3;
   const ApproachViscosity visc(nu, true);
-  auto field = [&](auto f) {
-    for (std::size_t i = 0; i < lat.parts.size(); ++i) lat.parts.vel[i] = f(lat.parts.pos[i] - o);
-  };
-  field([](const Vec3& d) { return Vec3(50.0 * d.z(), 0.0, 0.0); });  // shear
+  setField(lat, [](const Vec3& d) { return Vec3(50.0 * d.z(), 0.0, 0.0); });  // shear
   EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
-  field([](const Vec3& d) { return Vec3(30.0 * d); });  // expansion
+  setField(lat, [](const Vec3& d) { return Vec3(30.0 * d); });  // expansion
   EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
-  // the tip of a stretching front: the end of a half lattice, u growing toward it
-  Lattice half(kL0, 3, kRe, 0);
-  for (std::size_t i = 0; i < half.parts.size(); ++i)
-    half.parts.vel[i] = Vec3(0.0, 0.0, 3.0 + 40.0 * (half.parts.pos[i] - half.parts.pos[half.centre]).z());
+  const Lattice half = stretchingFront();
   EXPECT_GT((nu * ops::laplacian(half.parts.pos, half.parts.vel, half.nl, half.c, half.centre)).norm(), 1.0);
   EXPECT_LT(visc.accel(half.parts, half.nl, half.c, half.centre).norm(), 1e-9);
 
-  field([](const Vec3&) { return Vec3::Zero(); });
+  setField(lat, [](const Vec3&) { return Vec3::Zero(); });
   const Vec3 kick(0.5, -0.2, 0.3);
   lat.parts.vel[lat.centre] = kick;
   const Vec3 damp = visc.accel(lat.parts, lat.nl, lat.c, lat.centre);
@@ -501,16 +520,10 @@ TEST(ApproachViscosity, DampsClosingPairsAndLeavesShearAndExpansionAlone) {
   EXPECT_LT(damp.dot(kick), 0.0);
   EXPECT_GT(-damp.dot(kick), 0.1 * -lapKick.dot(kick));
   EXPECT_LT(-damp.dot(kick), -lapKick.dot(kick));
-  Vec3 others = Vec3::Zero();
-  for (auto j : lat.nl.of(lat.centre)) others += visc.accel(lat.parts, lat.nl, lat.c, j);
-  EXPECT_NEAR((others + damp).norm(), 0.0, 1e-9 * damp.norm());
+  EXPECT_NEAR((neighboursTake(visc, lat) + damp).norm(), 0.0, 1e-9 * damp.norm());
 
-  for (std::size_t i = 0; i < lat.parts.size(); ++i)
-    if (lat.parts.pos[i].z() < -0.5 * kL0) lat.parts.kind[i] = Kind::Wall;
-  auto move = [&](const Vec3& u) {
-    for (std::size_t i = 0; i < lat.parts.size(); ++i)
-      lat.parts.vel[i] = lat.parts.kind[i] == Kind::Fluid ? u : Vec3::Zero();
-  };
+  floorUnder(lat);
+  auto move = [&](const Vec3& u) { moveFluid(lat, u); };
   move(Vec3(1.0, 0.0, 0.0));
   EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
   move(Vec3(0.0, 0.0, 0.5));
@@ -528,29 +541,23 @@ TEST(ApproachViscosity, DampsClosingPairsAndLeavesShearAndExpansionAlone) {
 // particles ahead unless the wall slips.
 TEST(ClosingViscosity, IsTheLaplacianOfApproachingPairsOnly) {
   Lattice lat(kL0, 3, kRe);
-  const Vec3 o = lat.parts.pos[lat.centre];
   const double nu = 1e-3;
   const ClosingViscosity visc(nu, true, false);
-  auto field = [&](auto f) {
-    for (std::size_t i = 0; i < lat.parts.size(); ++i) lat.parts.vel[i] = f(lat.parts.pos[i] - o);
-  };
   auto lap = [&](const auto& l) { return Vec3(nu * ops::laplacian(l.parts.pos, l.parts.vel, l.nl, l.c, l.centre)); };
   // a compression with a curvature: every pair closes (30 |r|^2 > 100 |r|^3 within re)
-  field([](const Vec3& d) { return Vec3(-30.0 * d + Vec3(100.0 * d.z() * d.z(), 0.0, 0.0)); });
+  setField(lat, [](const Vec3& d) { return Vec3(-30.0 * d + Vec3(100.0 * d.z() * d.z(), 0.0, 0.0)); });
   const Vec3 squeezed = visc.accel(lat.parts, lat.nl, lat.c, lat.centre);
   EXPECT_GT(lap(lat).norm(), 0.1);
   EXPECT_NEAR((squeezed - lap(lat)).norm(), 0.0, 1e-9 * lap(lat).norm());
-  field([](const Vec3& d) { return Vec3(50.0 * d.z(), 0.0, 0.0); });  // shear
+  setField(lat, [](const Vec3& d) { return Vec3(50.0 * d.z(), 0.0, 0.0); });  // shear
   EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
-  field([](const Vec3& d) { return Vec3(30.0 * d); });  // expansion
+  setField(lat, [](const Vec3& d) { return Vec3(30.0 * d); });  // expansion
   EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).norm(), 1e-9);
-  Lattice half(kL0, 3, kRe, 0);
-  for (std::size_t i = 0; i < half.parts.size(); ++i)
-    half.parts.vel[i] = Vec3(0.0, 0.0, 3.0 + 40.0 * (half.parts.pos[i] - half.parts.pos[half.centre]).z());
+  const Lattice half = stretchingFront();
   EXPECT_GT(lap(half).norm(), 1.0);
   EXPECT_LT(visc.accel(half.parts, half.nl, half.c, half.centre).norm(), 1e-9);
 
-  field([](const Vec3&) { return Vec3::Zero(); });
+  setField(lat, [](const Vec3&) { return Vec3::Zero(); });
   const Vec3 kick(0.5, -0.2, 0.3);
   lat.parts.vel[lat.centre] = kick;
   const Vec3 damp = visc.accel(lat.parts, lat.nl, lat.c, lat.centre);
@@ -558,16 +565,10 @@ TEST(ClosingViscosity, IsTheLaplacianOfApproachingPairsOnly) {
   EXPECT_NEAR(damp.normalized().dot(-kick.normalized()), 1.0, 1e-9) << "along the kick, not only along pair lines";
   EXPECT_GT(damp.norm(), 0.3 * lapKick.norm());
   EXPECT_LT(damp.norm(), 0.5 * lapKick.norm());
-  Vec3 others = Vec3::Zero();
-  for (auto j : lat.nl.of(lat.centre)) others += visc.accel(lat.parts, lat.nl, lat.c, j);
-  EXPECT_NEAR((others + damp).norm(), 0.0, 1e-9 * damp.norm());
+  EXPECT_NEAR((neighboursTake(visc, lat) + damp).norm(), 0.0, 1e-9 * damp.norm());
 
-  for (std::size_t i = 0; i < lat.parts.size(); ++i)
-    if (lat.parts.pos[i].z() < -0.5 * kL0) lat.parts.kind[i] = Kind::Wall;
-  auto move = [&](const Vec3& u) {
-    for (std::size_t i = 0; i < lat.parts.size(); ++i)
-      lat.parts.vel[i] = lat.parts.kind[i] == Kind::Fluid ? u : Vec3::Zero();
-  };
+  floorUnder(lat);
+  auto move = [&](const Vec3& u) { moveFluid(lat, u); };
   const ClosingViscosity slip(nu, true, true);
   move(Vec3(1.0, 0.0, 0.0));
   EXPECT_LT(visc.accel(lat.parts, lat.nl, lat.c, lat.centre).x(), -0.01) << "no-slip: the wall ahead brakes";
