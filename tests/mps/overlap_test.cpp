@@ -249,3 +249,33 @@ TEST(ImaginaryCells, EveryFaceOfABuiltRegionHasItsInflowLayerAndFullBand) {
     EXPECT_EQ(layers.size(), 3u);  // overlap.band_layers' default
   }
 }
+
+// overlap.fill: a region through the 0.55 m column of the Kleefsman tank. The coarse lattice
+// (0.04 m) fills it with 14 layers (0.56 m), the fine one (0.02 m) with 27 (0.54 m): filled from
+// the scene the fine level starts 1/28 short of the coarse water it is coupled to (the -3.6 %
+// first row of the region through the column's foot, docs/validation.md); filled from the
+// coarse cells it starts with that water to the particle, on its own lattice.
+TEST(OverlapFill, FromTheCoarseCellsTheFineLevelStartsWithTheCoarseWater) {
+  const std::string file = std::string(OVERMPS_CASES) + "/kleefsman-uni-coarse.yaml";
+  auto start = [&](const std::string& fill) {
+    return std::make_unique<Simulation>(
+        loadScene(file, {"overlap.spacing=0.02", "overlap.region={min: [2.1, 0.22, 0.0], max: [2.6, 0.74, 0.7]}",
+                         "overlap.fill=" + fill, "output.vtk_interval=0"}));
+  };
+  const auto scene = start("scene"), coarse = start("coarse");
+  EXPECT_NEAR(scene->overlap()->volumeDrift(), -1.0 / 28, 1e-9);
+  EXPECT_NEAR(coarse->overlap()->volumeDrift(), 0.0, 1e-9);
+  const auto& a = scene->overlap()->fine().particles();
+  const auto& b = coarse->overlap()->fine().particles();
+  EXPECT_EQ(28 * a.count(Kind::Fluid), 27 * b.count(Kind::Fluid));
+  double top = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.kind[i] != Kind::Fluid) continue;
+    top = std::max(top, b.pos[i].z());
+    for (int d = 0; d < 3; ++d) {  // on the fine lattice, min + (k + 1/2) 0.02
+      const double k = b.pos[i][d] / 0.02 - 0.5;
+      ASSERT_NEAR(k, std::round(k), 1e-9);
+    }
+  }
+  EXPECT_NEAR(top, 0.55, 1e-9);  // the 28th fine layer, in the coarse top layer's cell [0.52, 0.56)
+}

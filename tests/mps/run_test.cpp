@@ -249,7 +249,10 @@ TEST(Physics, BandPressureShiftLinesTheFineFloorUpWithRhoGH) {
 // fine one, which must then be the uniform fine run, step for step (its sub-step equals the
 // uniform run's step here, both at the cap max_dt l_f / l_c). runup-wall.yaml widened to four
 // coarse spacings at 0.04 m, with a probe on the floor and a gauge in the collapsing column:
-// every row of probes.csv equal to the bit (measured to 0.2 s: 401 of 401 rows).
+// every row of probes.csv equal to the bit (measured to 0.2 s: 401 of 401 rows). The fine level
+// is filled as the uniform run is (overlap.fill: scene): the column's 0.3 m is 7.5 coarse
+// spacings, 7 coarse layers, so the default fill from the coarse cells would give it 14 fine
+// layers where the uniform run has 15.
 TEST(Physics, OverlapOverTheWholeTankIsTheUniformFineRun) {
   const std::string wide =
       "--end-time 0.1 --set output.vtk_interval=0 --set geometry.tank.max=[1.61,0.16,0.8]"
@@ -258,7 +261,8 @@ TEST(Physics, OverlapOverTheWholeTankIsTheUniformFineRun) {
   const auto ovl = runCase("runup-whole-overlap", "runup-wall.yaml",
                            wide +
                                " --set resolution.spacing=0.04 --set overlap.spacing=0.02"
-                               " --set 'overlap.region={min: [0, 0, 0], max: [1.61, 0.16, 0.8]}'");
+                               " --set 'overlap.region={min: [0, 0, 0], max: [1.61, 0.16, 0.8]}'"
+                               " --set overlap.fill=scene");
   const auto uni = runCase("runup-whole-uniform", "runup-wall.yaml",
                            wide + " --set resolution.spacing=0.02 --set time.max_dt=2.5e-4");
   ASSERT_FALSE(ovl.empty());

@@ -8,6 +8,24 @@
 
 namespace overmps {
 
+std::vector<Box> latticeCells(const std::vector<Box>& boxes, const Box& tank, double h) {
+  std::vector<Box> out;
+  for (const auto& b : boxes) {
+    Box c;
+    bool holds = true;
+    for (int a = 0; a < 3; ++a) {
+      // The points min + (i + 1/2) h that generateParticles puts in b: b.min - eps <= x < b.max - eps.
+      const double lo = std::ceil((b.min[a] - tank.min[a]) / h - 0.5 - 1e-9);
+      const double hi = std::ceil((b.max[a] - tank.min[a]) / h - 0.5 - 1e-9) - 1;
+      holds = holds && hi >= lo;
+      c.min[a] = tank.min[a] + lo * h;
+      c.max[a] = tank.min[a] + (hi + 1) * h;
+    }
+    if (holds) out.push_back(c);
+  }
+  return out;
+}
+
 bool inFluidDomain(const GeometrySpec& spec, const Vec3& x) {
   const double eps = 1e-9 * spec.spacing;
   for (int a = 0; a < 3; ++a)

@@ -37,6 +37,12 @@ struct GeometrySpec {
 /// box's walls at its faces"). Obstacles must not touch each other then (the scene refuses it).
 Particles generateParticles(const GeometrySpec& spec);
 
+/// The boxes as the lattice of spacing h (the generator's, aligned with tank.min) fills them:
+/// each box becomes the union of the cells (edge h, centred on the points) of the lattice points
+/// it holds; a box that holds none is dropped. A lattice of spacing h / k (k whole) fills the
+/// result with k^3 points per point of the first (overlap.fill: coarse).
+std::vector<Box> latticeCells(const std::vector<Box>& boxes, const Box& tank, double h);
+
 /// True when x lies in the tank and outside every obstacle (the space a fluid particle may use).
 bool inFluidDomain(const GeometrySpec& spec, const Vec3& x);
 

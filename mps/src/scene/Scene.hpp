@@ -32,6 +32,7 @@ enum class Band { Buffer, Paper };                                    ///< overl
 enum class OverlapExchange { Flux, Cells };                           ///< overlap.exchange
 enum class OverlapCrossing { Centre, Cube };                          ///< overlap.crossing
 enum class ExchangeCells { Band, Inflow };                            ///< overlap.exchange_cells
+enum class OverlapFill { Scene, Coarse };                             ///< overlap.fill
 enum class VtkPrecision { Float32, Float64 };                         ///< output.vtk_precision
 
 /// Bits of output.vtk_fields, the point arrays of a .vtu frame (bit i: the table's i-th word).
@@ -247,6 +248,12 @@ struct Overlap {
   /// cells; a thin coarse layer leaving through a face covers none, and the water it owed
   /// stayed owed: docs/validation.md, "The fine water's books").
   ExchangeCells exchange_cells = ExchangeCells::Band;
+  /// The fine water at t = 0: "coarse" (the cells of the coarse particles that fill the scene's
+  /// fluid boxes, so that the fine level starts with the coarse water it is coupled to and the
+  /// volume drift at 0: a 0.55 m column is 14 coarse layers of 0.04 m, 0.56 m, but 27 fine ones
+  /// of 0.02 m, 0.54 m) or "scene" (the boxes on the fine lattice, as a uniform fine run fills
+  /// them; docs/validation.md, "The fine level's first fill").
+  OverlapFill fill = OverlapFill::Coarse;
   /// Time-step cap of the fine level; 0: time.max_dt scaled by spacing / resolution.spacing
   /// (the stable step of a level shrinks with its spacing: README, "Still water").
   double max_dt = 0;

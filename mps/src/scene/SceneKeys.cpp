@@ -211,6 +211,9 @@ std::vector<SceneKey> makeTable() {
       {"overlap.exchange_cells", SCENE_CHOICE(overlap->exchange_cells, "band", "inflow"), any(), "",
        "where a face's owed water is born and taken back (exchange flux): in its band where the coarse level "
        "has any cover, removals anywhere in it; holes only where covered, removals in covered inflow cells"},
+      {"overlap.fill", SCENE_CHOICE(overlap->fill, "scene", "coarse"), any(), "",
+       "the fine water at t = 0: the scene's fluid boxes on the fine lattice (as a uniform fine run); the cells "
+       "of the coarse particles that fill them (the coarse water, to the particle)"},
       {"overlap.max_dt", SCENE_FIELD(overlap->max_dt), nonNegative(), "s",
        "the fine level's step cap; 0: time.max_dt scaled by the spacing ratio"},
       {"overlap.band_pressure_shift", SCENE_FIELD(overlap->band_pressure_shift), closed(-1, 1), "m",

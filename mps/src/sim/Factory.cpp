@@ -20,11 +20,12 @@ Box levelBounds(const Scene& scene, double spacing) {
   return b;
 }
 
-std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::optional<Box>& clip) {
+std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::optional<Box>& clip,
+                                 const std::vector<Box>* fluid) {
   GeometrySpec g{scene.tank,
                  scene.open_top,
                  scene.obstacles,
-                 scene.fluid,
+                 fluid ? *fluid : scene.fluid,
                  spacing,
                  scene.numerics.wall_layers,
                  clip,
@@ -60,7 +61,9 @@ std::unique_ptr<OverlapStepper> makeOverlap(const Scene& scene, const Level& coa
   const double pad = scene.numerics.wall_layers * scene.overlap->spacing;
   clip.min.array() -= pad;
   clip.max.array() += pad;
-  return std::make_unique<OverlapStepper>(scene, coarse, makeLevel(scene, scene.overlap->spacing, clip));
+  const auto fluid =
+      scene.overlap->fill == OverlapFill::Coarse ? latticeCells(scene.fluid, scene.tank, scene.spacing) : scene.fluid;
+  return std::make_unique<OverlapStepper>(scene, coarse, makeLevel(scene, scene.overlap->spacing, clip, &fluid));
 }
 
 }  // namespace overmps

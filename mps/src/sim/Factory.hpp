@@ -7,8 +7,10 @@
 
 namespace overmps {
 
-/// Wires a level from the scene: its particles, the PPE and surface strategies.
-std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::optional<Box>& clip);
+/// Wires a level from the scene: its particles, the PPE and surface strategies. The fluid is the
+/// scene's boxes unless `fluid` names others.
+std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::optional<Box>& clip,
+                                 const std::vector<Box>* fluid = nullptr);
 
 /// Wires the overlap of a scene with one: the fine level (walls and dummies a few layers
 /// beyond the region, fluid only inside it) and its stepper.
