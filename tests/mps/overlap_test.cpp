@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <random>
 
+#include "output/Checkpoint.hpp"
 #include "overlap/CoveredLength.hpp"
 #include "overlap/ImaginaryCells.hpp"
 #include "overlap/PaperBand.hpp"
@@ -218,6 +219,69 @@ TEST(Exchange, BirthsAndRemovalsBalanceTheCoarseFluxThroughEachFace) {
 
   const auto before = runThroughFront("cells");
   EXPECT_GT(std::abs(before.faces[0].imbalance), 0.02 * before.faces[0].throughput + 1.0);  // the measure sees it
+}
+
+// The fine level loses the particles that leave the region after every sub-step. Its lists
+// must then still be those of the particles that are there: the next explicit phase's viscous
+// rows, and the searches between steps (the probes, the births' clearance). Erased without
+// them, the rows and the cells kept the old indices: the viscous term was dropped for the
+// whole level for one sub-step and the probes read the particles shifted into those indices.
+TEST(FineRemoval, KeepsTheListsAFreshBuildFromTheSamePositionsWouldHave) {
+  const Scene scene = loadScene(std::string(OVERMPS_CASES) + "/hydrostatic-overlap.yaml");
+  Box clip = scene.overlap->region;
+  clip.min.array() -= 3 * scene.overlap->spacing;
+  clip.max.array() += 3 * scene.overlap->spacing;
+  auto a = makeLevel(scene, scene.overlap->spacing, clip);
+  auto& p = a->particles();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid) p.vel[i] = Vec3(u(rng), u(rng), u(rng));  // a viscous term to see
+  a->prepare();
+  std::vector<std::uint8_t> gone(p.size(), 0);
+  std::vector<Vec3> removedAt;
+  std::size_t fluid = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid && fluid++ % 5 == 0) gone[i] = 1, removedAt.push_back(p.pos[i]);
+  a->removeParticles(gone);
+
+  // The same level restored from a checkpoint builds its lists afresh from the positions of
+  // the last build.
+  CheckpointWriter w;
+  a->save(w);
+  auto b = makeLevel(scene, scene.overlap->spacing, clip);
+  CheckpointReader r("(level a)", w.payload());
+  b->load(r);
+  const auto& q = b->particles();
+  ASSERT_EQ(p.size(), q.size());
+  EXPECT_TRUE(std::equal(a->cells().sortedIndices().begin(), a->cells().sortedIndices().end(),
+                         b->cells().sortedIndices().begin(), b->cells().sortedIndices().end()));
+  std::size_t rows = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    const auto ra = a->neighbors().of(i), rb = b->neighbors().of(i);
+    ASSERT_TRUE(std::equal(ra.begin(), ra.end(), rb.begin(), rb.end())) << "row " << i;
+    ++rows;
+  }
+  EXPECT_EQ(rows, fluid - removedAt.size());
+  // Around each removed particle a search finds exactly the particles now within reach.
+  const double re = a->cells().cutoff();
+  for (const auto& x : removedAt) {
+    std::vector<std::int32_t> found, brute;
+    a->cells().forEachWithin(p.pos, x, re, [&](std::int32_t j) { found.push_back(j); });
+    for (std::size_t j = 0; j < p.size(); ++j)
+      if ((p.pos[j] - x).squaredNorm() < re * re) brute.push_back(std::int32_t(j));
+    std::sort(found.begin(), found.end());
+    ASSERT_EQ(found, brute);
+  }
+  // The next step: the same from the kept lists as from the fresh ones, viscous term included.
+  const auto sa = a->step(1e-3), sb = b->step(1e-3);
+  EXPECT_LT(sa.energy.viscous, 0.0) << "the random velocities lose energy to viscosity";
+  EXPECT_EQ(sa.energy.viscous, sb.energy.viscous);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(p.vel[i], q.vel[i]) << i;
+    ASSERT_EQ(p.pos[i], q.pos[i]) << i;
+  }
 }
 
 // The region overlap.around builds around P1 and H2 (probe positions 6 coarse spacings out, off

@@ -1,18 +1,14 @@
 #include "level/Level.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
+#include "core/Stopwatch.hpp"
 #include "operators/Operators.hpp"
 #include "output/Checkpoint.hpp"
 #include "viscosity/WallSlip.hpp"
 
 namespace overmps {
-namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-}  // namespace
 
 Level::Level(Particles particles, double spacing, const Physics& physics, const Numerics& numerics, const Box& bounds,
              Methods methods)
@@ -33,6 +29,44 @@ void Level::rebuildNeighbors() {
   list_pos_ = parts_.pos;
   list_kind_ = parts_.kind;
   indexNeighbors();
+}
+
+void Level::removeParticles(const std::vector<std::uint8_t>& remove) {
+  const std::size_t n = parts_.size();
+  const std::size_t rows = nl_.start.empty() ? 0 : nl_.start.size() - 1;  // the last build's particles
+  renumber_.assign(n, -1);
+  std::int32_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!remove[i]) renumber_[i] = kept++;
+  std::size_t keptRows = 0;
+  for (std::size_t i = 0; i < rows; ++i) keptRows += !remove[i];
+  // The kept rows in order, each without the removed entries: sizes, their running sum, fill.
+  auto& out = spareList_;
+  out.start.assign(keptRows + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < rows; ++i) {
+    if (remove[i]) continue;
+    std::int64_t size = 0;
+    for (auto j : nl_.of(i)) size += renumber_[std::size_t(j)] >= 0;
+    out.start[std::size_t(renumber_[i]) + 1] = size;
+  }
+  for (std::size_t r = 0; r < keptRows; ++r) out.start[r + 1] += out.start[r];
+  out.index.resize(std::size_t(out.start[keptRows]));
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < rows; ++i) {
+    if (remove[i]) continue;
+    auto w = out.start[std::size_t(renumber_[i])];
+    for (auto j : nl_.of(i))
+      if (renumber_[std::size_t(j)] >= 0) out.index[std::size_t(w++)] = renumber_[std::size_t(j)];
+  }
+  std::swap(nl_, out);
+  std::size_t r = 0;
+  for (std::size_t i = 0; i < rows; ++i)
+    if (!remove[i]) list_pos_[r] = list_pos_[i], list_kind_[r] = list_kind_[i], need_[r] = need_[i], ++r;
+  list_pos_.resize(r), list_kind_.resize(r), need_.resize(r);
+  parts_.erase(remove);
+  need_.resize(parts_.size(), 0);
+  cells_.bin(list_pos_);
 }
 
 void Level::indexNeighbors() {
@@ -101,9 +135,11 @@ StepStats Level::step(double dt) {
   if (hooks_) hooks_->afterSurface(*this);
   times_.density_surface_s += since(t0);
 
+  t0 = Clock::now();
   st.ppe = solvePressure(dt);
   times_.ppe_assembly_s += st.ppe.assembly_s;
   times_.ppe_solve_s += st.ppe.solve_s;
+  times_.ppe_setup_s += since(t0) - st.ppe.assembly_s - st.ppe.solve_s;
 
   t0 = Clock::now();
   // The explicit step's O(dt^2) change under gravity is undone by the correction in still
@@ -135,14 +171,16 @@ std::pair<double, double> Level::explicitStep(double dt) {
   const bool slip = num_.artificial_viscosity_at_walls && num_.artificial_viscosity_wall_slip;
   const bool atWalls = num_.artificial_viscosity_at_walls && !slip;
   const double nu = phys_.viscosity + (atWalls ? nuLap : 0.0);
-  const bool viscous = (nu > 0 || nuLap > 0 || ownForm) && nl_.start.size() == n + 1;
+  const bool viscous = nu > 0 || nuLap > 0 || ownForm;
+  // Particles born since the last build have no row yet (removeParticles).
+  const std::size_t rows = nl_.start.empty() ? 0 : nl_.start.size() - 1;
   const long nf = long(fluidIdx_.size());
   double work = 0, de = 0;
 #pragma omp parallel for schedule(static) reduction(+ : work)
   for (long f = 0; f < nf; ++f) {
     const std::size_t i = std::size_t(fluidIdx_[f]);
     Vec3 a = phys_.gravity;
-    if (viscous) {
+    if (viscous && i < rows) {
       Vec3 av = nu * ops::laplacian(parts_.pos, parts_.vel, nl_, c_, i);
       if (ownForm) av += m_.viscosity->accel(parts_, nl_, c_, i);
       if (nuLap > 0 && !atWalls) av += nuLap * ops::laplacianAmongFluid(parts_, parts_.vel, nl_, c_, i);

@@ -24,6 +24,7 @@ class CheckpointReader;
 struct PhaseTimes {
   double explicit_s = 0, neighbors_s = 0, density_surface_s = 0, ppe_assembly_s = 0, ppe_solve_s = 0, correction_s = 0,
          regularisation_s = 0;
+  double ppe_setup_s = 0;  ///< the pressure step outside assembly and solve: source, walls, clamp
 };
 
 /// J: what each phase of a step changed in the fluid's kinetic plus potential energy
@@ -94,8 +95,15 @@ class Level {
   /// Particles whose neighbourhood was computed this step (fluid, and walls near fluid).
   const std::vector<std::uint8_t>& active() const { return need_; }
 
-  /// Rebuilds cell bins and neighbour lists at the current positions (after births/removals).
+  /// Rebuilds cell bins and neighbour lists at the current positions.
   void rebuildNeighbors();
+  /// Removes the particles flagged in `remove` and keeps the lists of the rest: their rows lose
+  /// the removed ones and are renumbered, the cells are binned again from the positions of the
+  /// last build. The next step's explicit phase and the searches between steps (probes,
+  /// births) then see the particles that are there, without a new search. Particles added
+  /// since the last build (births) have no row until the next one: their first explicit phase
+  /// is gravity alone.
+  void removeParticles(const std::vector<std::uint8_t>& remove);
 
   /// The state the next step depends on: the particles, the step count (for the reordering),
   /// the phase times, and the positions and kinds the neighbour lists were built from (the
@@ -134,6 +142,8 @@ class Level {
   std::vector<double> source_, vweight_, vpressure_, pself_;
   std::vector<double> pairw_;  // W(|r_j - r_i|) per neighbour-list entry, at this step's r*
   std::vector<Vec3> dv_, dx_, gextra_;
+  NeighborList spareList_;              // removeParticles' renumbered rows
+  std::vector<std::int32_t> renumber_;  // removeParticles: old index -> new (-1: removed)
   long steps_ = 0;
   PhaseTimes times_;
 };

@@ -26,7 +26,7 @@ class CheckpointError : public std::runtime_error {
 /// byte order; a vector is its u64 length and then its elements.
 namespace checkpoint {
 constexpr char kMagic[8] = {'O', 'V', 'M', 'P', 'S', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 6;
+constexpr std::uint32_t kVersion = 7;
 constexpr std::size_t kHeaderSize = 32;
 /// FNV-1a, 64 bit: h = (h ^ byte) * 1099511628211, from 14695981039346656037.
 std::uint64_t fnv1a(const char* data, std::size_t size);

@@ -8,6 +8,7 @@ namespace overmps {
 void BandModel::afterSurface(Level& level) {
   auto& p = level.particles();
   const auto& active = level.active();
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!active[i] || p.kind[i] == Kind::Dummy) continue;
     const auto c = cells_.cellOf(p.pos[i]);

@@ -7,6 +7,7 @@ namespace overmps {
 void BufferBand::afterNeighbors(Level& level, double dt) {
   auto& p = level.particles();
   moved_.assign(p.size(), -1);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     const Vec3 start = p.pos[i] - dt * p.vel[i];
@@ -21,6 +22,7 @@ void BufferBand::afterNeighbors(Level& level, double dt) {
 void BufferBand::afterSurface(Level& level) {
   auto& p = level.particles();
   const auto& active = level.active();
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!active[i] || p.kind[i] == Kind::Dummy) continue;
     if (moved_[i] >= 0) {

@@ -175,7 +175,7 @@ int Exchange::removal(Level& fine) {
       }
     }
   }
-  if (n > 0) p.erase(out);
+  if (n > 0) fine.removeParticles(out);
   return n;
 }
 

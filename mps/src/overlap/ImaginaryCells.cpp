@@ -100,38 +100,35 @@ int ImaginaryCells::sideBeyond(const Vec3& x) const {
   return side;
 }
 
-double ImaginaryCells::coveredFraction(const Level& coarse, const Vec3& c, double l_f) {
-  const auto& parts = coarse.particles();
-  const double R = 0.5 * coarse.spacing(), r = 0.5 * l_f;
-  double cover = 0;
-  coarse.cells().forEachWithin(parts.pos, c, std::sqrt(3.0) * (R + r), [&](std::int32_t j) {
-    if (parts.kind[j] != Kind::Fluid) return;
-    double v = 1;
-    for (int a = 0; a < 3 && v > 0; ++a) v *= coveredLength(c[a] - r, c[a] + r, parts.pos[j][a], R);
-    cover += v;
-  });
-  return cover / (l_f * l_f * l_f);
-}
-
 void ImaginaryCells::sampleCoarse(int s) {
   const auto& parts = coarse_.particles();
   const double re = coarse_.constants().w_n.re;
   const Kernel w{re};
+  const double R = 0.5 * coarse_.spacing(), r = 0.5 * l_f_;
+  const double reach = std::sqrt(3.0) * (R + r);  // the farthest coarse centre whose cube touches the cell
+  const double re2 = re * re, reach2 = reach * reach;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < centre_.size(); ++k) {
     const Vec3& c = centre_[k];
-    double sw = 0, swp = 0, swu = 0;
+    double sw = 0, swp = 0, swu = 0, cover = 0;
     Vec3 su = Vec3::Zero();
-    coarse_.cells().forEachWithin(parts.pos, c, re, [&](std::int32_t j) {
-      if (parts.kind[j] == Kind::Dummy) return;
-      const double wj = w((parts.pos[j] - c).norm());
-      sw += wj;
-      swp += wj * (parts.p[j] + hydrostatic(parts.p[j], c - parts.pos[j]));
-      if (parts.kind[j] == Kind::Fluid) swu += wj, su += wj * parts.vel[j];
+    coarse_.cells().forEachWithin(parts.pos, c, std::max(re, reach), [&](std::int32_t j) {
+      const double d2 = (parts.pos[j] - c).squaredNorm();
+      if (d2 < re2 && parts.kind[j] != Kind::Dummy) {
+        const double wj = w((parts.pos[j] - c).norm());
+        sw += wj;
+        swp += wj * (parts.p[j] + hydrostatic(parts.p[j], c - parts.pos[j]));
+        if (parts.kind[j] == Kind::Fluid) swu += wj, su += wj * parts.vel[j];
+      }
+      if (d2 < reach2 && parts.kind[j] == Kind::Fluid) {
+        double v = 1;
+        for (int a = 0; a < 3 && v > 0; ++a) v *= coveredLength(c[a] - r, c[a] + r, parts.pos[j][a], R);
+        cover += v;
+      }
     });
     p_[s][k] = sw > 0 ? swp / sw : 0.0;
     u_[s][k] = swu > 0 ? Vec3(su / swu) : Vec3::Zero();
-    chi_[s][k] = coveredFraction(coarse_, c, l_f_);
+    chi_[s][k] = cover / (l_f_ * l_f_ * l_f_);
   }
 }
 

@@ -58,7 +58,10 @@ class ImaginaryCells {
   int sideBeyond(const Vec3& x) const;
 
   /// Samples the coarse level at every cell into snapshot s (0: start of the coarse step,
-  /// 1: its end).
+  /// 1: its end): the kernel means of the pressure (moved hydrostatically to the centre) and of
+  /// the fluid velocity, and the covered fraction chi, eqs. (12)-(15): the sum over coarse
+  /// fluid particles of the overlap of their cubes (edge l_c) with the cell (edge l_f), over the
+  /// cell volume. One search per cell gives both.
   void sampleCoarse(int s);
   /// The end-of-step snapshot becomes the start of the next step's.
   void keepStart() {
@@ -93,10 +96,6 @@ class ImaginaryCells {
   /// coarseInRegion() times l_c^3.
   double coarseVolumeInRegion() const;
   bool cubeCrossing() const { return cube_crossing_; }
-
-  /// eqs. (12)-(15): sum over coarse fluid particles of the overlap of their cubes (edge
-  /// l_c) with the cell of centre c and edge l_f, over the cell volume.
-  static double coveredFraction(const Level& coarse, const Vec3& c, double l_f);
 
   /// The samples (both snapshots) and the time fraction; the cells follow from the scene.
   void save(CheckpointWriter& w) const;

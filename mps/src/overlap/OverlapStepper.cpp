@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/Stopwatch.hpp"
 #include "output/Checkpoint.hpp"
 
 namespace overmps {
@@ -26,25 +27,31 @@ OverlapStepper::OverlapStepper(const Scene& scene, const Level& coarse, std::uni
 
 OverlapStepper::Advanced OverlapStepper::advance(double dt) {
   Advanced a;
+  auto t0 = Clock::now();
   cells_.keepStart();  // the values sampled at the end of the last step are this one's start
   cells_.sampleCoarse(1);
   exchange_.countCoarse(dt);
+  stats_.times.sample_s += since(t0);
   const double umax = fine_->maxFluidSpeed();
   double dtf = std::min(dt, dt_cap_);
   if (umax > 0) dtf = std::min(dtf, courant_ * cells_.spacing() / umax);
   const int sub = std::max(1, int(std::ceil(dt / dtf - 1e-9)));
   for (int k = 1; k <= sub; ++k) {
     cells_.setTheta(double(k) / sub);
+    t0 = Clock::now();
     const int born = exchange_.birth(*fine_, dt / sub);
     stats_.births += born;
     // A dry region costs nothing: no fine water, nothing to step (its walls stand still).
     if (born == 0 && fine_->particles().count(Kind::Fluid) == 0) {
+      stats_.times.births_s += since(t0);
       ++stats_.substeps;
       continue;
     }
-    if (born > 0) fine_->rebuildNeighbors();
+    stats_.times.births_s += since(t0);
     fine_->step(dt / sub);
+    t0 = Clock::now();
     stats_.removals += exchange_.removal(*fine_);
+    stats_.times.removals_s += since(t0);
     ++stats_.substeps;
     a.particle_steps += double(fine_->particles().size());
     if (!(fine_->maxFluidSpeed() <= max_speed_)) {
@@ -63,6 +70,7 @@ double OverlapStepper::driftAgainst(double vc) const {
 }
 
 void OverlapStepper::record(double time) {
+  const auto t0 = Clock::now();
   const auto nf = fine_->particles().count(Kind::Fluid);
   stats_.fluid_max = std::max(stats_.fluid_max, nf);
   // One pass over the coarse particles per step (record runs after every coarse step).
@@ -80,6 +88,7 @@ void OverlapStepper::record(double time) {
       stats_.sides.push_back({time, double(s), double(flux[s].coarse_in) * vc, double(flux[s].coarse_out) * vc,
                               double(flux[s].fine_in) * vf, double(flux[s].fine_out) * vf, exchange_.owed()[s] * vf});
   }
+  stats_.times.record_s += since(t0);
 }
 
 void OverlapStats::save(CheckpointWriter& w) const {
@@ -92,6 +101,7 @@ void OverlapStats::save(CheckpointWriter& w) const {
   w.put(drift_max);
   w.put(history);
   w.put(sides);
+  w.put(times);
 }
 
 void OverlapStats::load(CheckpointReader& r) {
@@ -104,6 +114,7 @@ void OverlapStats::load(CheckpointReader& r) {
   r.get(drift_max);
   r.get(history);
   r.get(sides);
+  r.get(times);
 }
 
 void OverlapStepper::save(CheckpointWriter& w) const {

@@ -17,6 +17,15 @@ class CheckpointReader;
 /// Fine fluid particles from which the volume drift counts toward OverlapStats::drift_max.
 inline constexpr std::size_t kDriftCountFrom = 200;
 
+/// Wall-clock seconds of the overlap's own work per coarse step, summed over the run
+/// (run.json phase_times_s.overlap; the fine level's step has its own, phase_times_s.fine).
+struct OverlapTimes {
+  double sample_s = 0;    ///< the coarse values at the imaginary cells, the coarse flux count
+  double births_s = 0;    ///< births (the newborn get their rows at the fine step's own build)
+  double removals_s = 0;  ///< removals, and the neighbour lists pruned of them
+  double record_s = 0;    ///< the coarse water in the region, the history rows
+};
+
 /// The fine level's figures over a run (run.json "overlap").
 struct OverlapStats {
   long substeps = 0;
@@ -30,6 +39,7 @@ struct OverlapStats {
   /// and the fine water born and removed since the last row (m3), what the fine level owes
   /// there (m3).
   std::vector<std::array<double, 7>> sides;
+  OverlapTimes times;
   void save(CheckpointWriter& w) const;
   void load(CheckpointReader& r);
 };

@@ -2,15 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 
+#include "core/Stopwatch.hpp"
+
 namespace overmps {
-namespace {
-double seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 void LaplacianPpe::numberRows(const PpeProblem& pb) {
   const auto& pos = pb.parts.pos;
@@ -167,12 +163,12 @@ Eigen::SparseMatrix<double, Eigen::RowMajor, int> LaplacianPpe::matrix() const {
 
 PpeStats LaplacianPpe::solve(const PpeProblem& pb, std::vector<double>& p) {
   PpeStats st;
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   assemble(pb);
-  st.assembly_s = seconds(t0);
+  st.assembly_s = since(t0);
   st.rows = int(row_particle_.size());
   if (st.rows == 0) return st;
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   x_.resize(st.rows);
   for (int r = 0; r < st.rows; ++r) x_[r] = p[row_particle_[r]];
   const CsrView a{st.rows, outer_.data(), inner_.data(), value_.data(), diag_.data(), true};
@@ -186,7 +182,7 @@ PpeStats LaplacianPpe::solve(const PpeProblem& pb, std::vector<double>& p) {
   st.residual = res.error;
   st.converged = res.converged;
   for (int r = 0; r < st.rows; ++r) p[row_particle_[r]] = x_[r];
-  st.solve_s = seconds(t0);
+  st.solve_s = since(t0);
   return st;
 }
 

@@ -51,9 +51,17 @@ std::unique_ptr<Level> makeLevel(const Scene& scene, double spacing, const std::
   if (n.artificial_viscosity_form == ViscosityForm::Closing && nuA > 0)
     m.viscosity =
         std::make_unique<ClosingViscosity>(nuA, n.artificial_viscosity_at_walls, n.artificial_viscosity_wall_slip);
+  // A clipped level's cells cover its clip box (a spacing more), not the whole tank: each
+  // neighbour build visits every cell (bins, seeds), and the region is a fraction of the tank.
+  // Particles outside fall into the boundary cells, which reach to infinity (CellList).
+  Box bounds = levelBounds(scene, spacing);
+  if (clip) {
+    bounds.min = bounds.min.cwiseMax(clip->min - Vec3::Constant(spacing));
+    bounds.max = bounds.max.cwiseMin(clip->max + Vec3::Constant(spacing));
+  }
   return std::make_unique<Level>(generateParticles(g), spacing,
-                                 Level::Physics{scene.density, scene.viscosity, scene.gravity}, n,
-                                 levelBounds(scene, spacing), std::move(m));
+                                 Level::Physics{scene.density, scene.viscosity, scene.gravity}, n, bounds,
+                                 std::move(m));
 }
 
 std::unique_ptr<OverlapStepper> makeOverlap(const Scene& scene, const Level& coarse) {

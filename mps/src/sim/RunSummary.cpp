@@ -12,13 +12,10 @@ namespace {
 
 /// run.json phase_times_s of one level (seconds per phase of the step, summed over the run).
 nlohmann::ordered_json phaseTimes(const PhaseTimes& t) {
-  return {{"explicit", t.explicit_s},
-          {"neighbors", t.neighbors_s},
-          {"density_surface", t.density_surface_s},
-          {"ppe_assembly", t.ppe_assembly_s},
-          {"ppe_solve", t.ppe_solve_s},
-          {"correction", t.correction_s},
-          {"regularisation", t.regularisation_s}};
+  return {
+      {"explicit", t.explicit_s},     {"neighbors", t.neighbors_s},          {"density_surface", t.density_surface_s},
+      {"ppe_setup", t.ppe_setup_s},   {"ppe_assembly", t.ppe_assembly_s},    {"ppe_solve", t.ppe_solve_s},
+      {"correction", t.correction_s}, {"regularisation", t.regularisation_s}};
 }
 
 /// run.json "overlap" (coarseVolume: l_c^3); the fine level's phase times go into
@@ -31,6 +28,10 @@ nlohmann::ordered_json overlapSummary(const OverlapStepper& o, double coarseVolu
   for (const auto& h : st.history) hist.push_back({h[0], h[1], h[2], h[3], h[4]});
   const auto& ft = o.fine().times();
   phase_times["fine"] = phaseTimes(ft);
+  phase_times["overlap"] = {{"sample", st.times.sample_s},
+                            {"births", st.times.births_s},
+                            {"removals", st.times.removals_s},
+                            {"record", st.times.record_s}};
   // What crossed each side of the region, in all and per history row (m3).
   const auto& faces = o.cells().faces();
   const auto& ex = o.exchange();
@@ -157,6 +158,10 @@ nlohmann::ordered_json runSummary(const Simulation& sim, const std::string& stat
     auto overlap = overlapSummary(*o, l3, j["phase_times_s"]);
     j["overlap"] = std::move(overlap);
   }
+  j["phase_times_s"]["run"] = {{"rollback", stats.times.rollback_s},
+                               {"checks", stats.times.checks_s},
+                               {"diagnostics", stats.times.diagnostics_s},
+                               {"probes", stats.times.probes_s}};
   j["scene"] = sceneToJson(scene);
   return j;
 }

@@ -3,10 +3,10 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <ctime>
 
+#include "core/Stopwatch.hpp"
 #include "geometry/ParticleGenerator.hpp"
 #include "output/AtomicFile.hpp"
 #include "output/Checkpoint.hpp"
@@ -81,8 +81,10 @@ double Simulation::nextDt() const {
 bool Simulation::step(double dt) {
   // The state before the step, for a rollback: the sections a checkpoint holds, into a buffer
   // kept from step to step (no allocation once it has grown).
+  auto t0 = Clock::now();
   before_->clear();
   saveStepState(*before_);
+  const double rollback_s = since(t0);
   failure_ = Failure{};
   const auto st = coarse_->step(dt);
   double umax = coarse_->maxFluidSpeed();
@@ -95,6 +97,7 @@ bool Simulation::step(double dt) {
     umax = std::max(umax, overlap_->fine().maxFluidSpeed());
   }
   std::string reason = ok ? "" : std::isfinite(umax) ? "speed" : "nan";
+  t0 = Clock::now();
   const Strays strays_now = ok ? strays() : Strays{};
   if (double(stats_.through_walls + strays_now.through_walls) >
       scene_.numerics.max_lost_fraction * double(initial_fluid_))
@@ -120,9 +123,15 @@ bool Simulation::step(double dt) {
   stats_.dt_max = std::max(stats_.dt_max, dt);
   recordExtremes(umax, strays_now);
   if (strays_now.through_walls + strays_now.over_rim > 0) removeLeavers();
+  stats_.times.checks_s += since(t0);
+  stats_.times.rollback_s += rollback_s;
   stats_.collisions += st.collisions;
   stats_.energy += st.energy;
-  if (scene_.diagnostics_interval > 0 && time_ >= stats_.next_diagnostics - 1e-9 * scene_.max_dt) recordDiagnostics();
+  if (scene_.diagnostics_interval > 0 && time_ >= stats_.next_diagnostics - 1e-9 * scene_.max_dt) {
+    t0 = Clock::now();
+    recordDiagnostics();
+    stats_.times.diagnostics_s += since(t0);
+  }
   stats_.particle_steps += fineSteps;
   stats_.particle_steps += double(coarse_->particles().size());
   if (overlap_) overlap_->record(time_);
@@ -210,7 +219,6 @@ void Simulation::recordExtremes(double umax, const Strays& s) {
 
 Simulation::Outcome Simulation::run(const std::filesystem::path& out, double end_time,
                                     const std::function<void(const Progress&)>& progress) {
-  using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const std::clock_t c0 = std::clock();
   // A restarted run counts the time its predecessors took up to the checkpoint.
@@ -227,8 +235,10 @@ Simulation::Outcome Simulation::run(const std::filesystem::path& out, double end
   std::vector<double> values;
   auto sample = [&] {
     if (probes_.size() == 0) return;
+    const auto s0 = Clock::now();
     probes_.sample(levels(), values);
     csv.row(time_, values);
+    stats_.times.probes_s += since(s0);
   };
   auto particles = [&] {
     std::vector<const Particles*> v;

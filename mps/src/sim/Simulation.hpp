@@ -47,6 +47,15 @@ inline const char* const kDiagnosticsNames[kDiagnosticsColumns] = {
     "time",     "kinetic",        "potential", "viscous", "collisions",
     "pressure", "regularisation", "x_min",     "x_max",   "max_speed"};
 
+/// Wall-clock seconds of a step's work outside the levels' and the overlap's phases, summed
+/// over the run (run.json phase_times_s.run).
+struct RunTimes {
+  double rollback_s = 0;     ///< the state before the step, kept for a rollback
+  double checks_s = 0;       ///< fluid in and through walls, the extremes, the leavers removed
+  double diagnostics_s = 0;  ///< the energy and front rows (diagnostics.interval)
+  double probes_s = 0;       ///< the probes sampled into probes.csv
+};
+
 /// Figures of a run, summed over its steps; written into run.json (the fine level's are the
 /// OverlapStepper's).
 struct RunStats {
@@ -72,6 +81,7 @@ struct RunStats {
   StepEnergy energy;
   double next_diagnostics = 0;
   std::vector<std::array<double, kDiagnosticsColumns>> diagnostics;
+  RunTimes times;
   void save(CheckpointWriter& w) const;
   void load(CheckpointReader& r);
 };

@@ -8,7 +8,7 @@
 namespace overmps {
 
 // A field added to RunStats must be saved and loaded below (and checkpoint::kVersion raised).
-static_assert(sizeof(RunStats) == 232, "RunStats changed: update RunStats::save/load");
+static_assert(sizeof(RunStats) == 264, "RunStats changed: update RunStats::save/load");
 
 void RunStats::save(CheckpointWriter& w) const {
   w.tag("STAT");
@@ -35,6 +35,7 @@ void RunStats::save(CheckpointWriter& w) const {
   w.put(energy);
   w.put(next_diagnostics);
   w.put(diagnostics);
+  w.put(times);
 }
 
 void RunStats::load(CheckpointReader& r) {
@@ -62,6 +63,7 @@ void RunStats::load(CheckpointReader& r) {
   r.get(energy);
   r.get(next_diagnostics);
   r.get(diagnostics);
+  r.get(times);
 }
 
 void Simulation::save(CheckpointWriter& w) const {
