@@ -40,14 +40,13 @@ OverlapStepper::Advanced OverlapStepper::advance(double dt) {
     cells_.setTheta(double(k) / sub);
     t0 = Clock::now();
     const int born = exchange_.birth(*fine_, dt / sub);
+    stats_.times.births_s += since(t0);
     stats_.births += born;
     // A dry region costs nothing: no fine water, nothing to step (its walls stand still).
     if (born == 0 && fine_->particles().count(Kind::Fluid) == 0) {
-      stats_.times.births_s += since(t0);
       ++stats_.substeps;
       continue;
     }
-    stats_.times.births_s += since(t0);
     fine_->step(dt / sub);
     t0 = Clock::now();
     stats_.removals += exchange_.removal(*fine_);

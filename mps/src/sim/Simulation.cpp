@@ -84,7 +84,7 @@ bool Simulation::step(double dt) {
   auto t0 = Clock::now();
   before_->clear();
   saveStepState(*before_);
-  const double rollback_s = since(t0);
+  stats_.times.rollback_s += since(t0);  // after the copy: a step undone drops it with the rest
   failure_ = Failure{};
   const auto st = coarse_->step(dt);
   double umax = coarse_->maxFluidSpeed();
@@ -124,7 +124,6 @@ bool Simulation::step(double dt) {
   recordExtremes(umax, strays_now);
   if (strays_now.through_walls + strays_now.over_rim > 0) removeLeavers();
   stats_.times.checks_s += since(t0);
-  stats_.times.rollback_s += rollback_s;
   stats_.collisions += st.collisions;
   stats_.energy += st.energy;
   if (scene_.diagnostics_interval > 0 && time_ >= stats_.next_diagnostics - 1e-9 * scene_.max_dt) {
