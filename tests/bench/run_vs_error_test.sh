@@ -27,9 +27,18 @@ expect "$d/quick.txt" "--set overlap.spacing=0.025"
 "$script" --dry-run --bin "$bin" --only vof-0.03,uni-0.03 --end-time 0.3 >"$d/only.txt" 2>&1 || bad "--only exits $?"
 expect "$d/only.txt" "2 runs to 0.3 s"
 grep -q '^1\. vof-0.03' "$d/only.txt" || bad "--only does not keep the order given"
+# --set: a study's key after the row's own; overlap.* keys only where there is an overlap
+"$script" --dry-run --bin "$bin" --only uni-0.02,ovl-0.04+0.02-foot --set overlap.birth_clearance=0.8 \
+    --set numerics.artificial_viscosity=0.1 >"$d/set.txt" 2>&1 || bad "--set exits $?: $(tail -3 "$d/set.txt")"
+expect "$d/set.txt" "time.max_dt=0.0005 --set numerics.artificial_viscosity=0.1 --out"
+expect "$d/set.txt" "0.6]}' --set overlap.birth_clearance=0.8 --set numerics.artificial_viscosity=0.1 --out"
+[ "$(grep -c 'birth_clearance' "$d/set.txt")" -eq 1 ] || bad "an overlap key went to the uniform run"
+"$script" --dry-run --bin "$bin" --quick --set overlap.birth_clearance=-1 >"$d/badset.txt" 2>&1 \
+    && bad "a --set the scene refuses passes the dry run"
+expect "$d/badset.txt" "key 'overlap.birth_clearance': must not be negative"
 
 # 2. bad arguments
-for args in "--only uni-0.07" "--end-time 0" "--end-time abc" "--threads 0" "--bogus"; do
+for args in "--only uni-0.07" "--end-time 0" "--end-time abc" "--threads 0" "--bogus" "--set novalue"; do
     "$script" --dry-run --bin "$bin" $args >"$d/bad.txt" 2>&1; rc=$?
     [ $rc -eq 2 ] || bad "'$args' exits $rc, want 2"
 done
