@@ -6,6 +6,7 @@
 
 #include "output/Checkpoint.hpp"
 #include "overlap/CoveredLength.hpp"
+#include "overlap/Exchange.hpp"
 #include "overlap/ImaginaryCells.hpp"
 #include "overlap/PaperBand.hpp"
 #include "scene/SceneLoader.hpp"
@@ -156,10 +157,10 @@ TEST(PaperBand, VirtualNeighbourAtTheCentroidMakesTheLaplacianExactForALinearPre
 // truncated face: overlap-overturn.yaml (coarse 0.05 m, fine 0.025 m, region [0, 1] x [0, 0.2]
 // x [0, 0.7], the front through x = 1.0 from about 0.5 s on) to 0.7 s, single thread (20 s of
 // CPU). With overlap.exchange: flux the fine water born through each face equals the coarse
-// water that crossed it to within 2 % of what went through (measured: 0.4 of 945 fine particles);
-// births in every empty covered inflow cell (exchange: cells, the method before) do not follow
-// the coarse flux (measured: 52 of 944 too many under the numerics defaults, 17 % too few under
-// the plain method at 0.6 s), which the same measure sees.
+// water that crossed it to within 2 % of what went through (measured: 0.1 of 1 155 fine
+// particles); births in every empty covered inflow cell (exchange: cells, the method before) do
+// not follow the coarse flux (measured: 239 of 1 155 too many; 107 with births at the cells'
+// centres only), which the same measure sees.
 namespace {
 struct FaceBalance {
   double throughput = 0;  // coarse water through the face, in and out, in fine particles
@@ -170,10 +171,11 @@ struct FrontRun {
   double drift = 0;  // the fine-volume drift at the end
   double worst = 0;  // its largest magnitude after any coarse step once 200 fine particles exist
 };
-FrontRun runThroughFront(const std::string& exchange, const std::string& crossing = "cube") {
+FrontRun runThroughFront(const std::string& exchange, const std::string& crossing = "cube",
+                         const std::string& placement = "clear") {
   const std::string scene = std::string(OVERMPS_CASES) + "/../../tests/stress/scenes/overlap-overturn.yaml";
-  Simulation sim(
-      loadScene(scene, {"overlap.exchange=" + exchange, "overlap.crossing=" + crossing, "output.vtk_interval=0"}));
+  Simulation sim(loadScene(scene, {"overlap.exchange=" + exchange, "overlap.crossing=" + crossing,
+                                   "overlap.birth_placement=" + placement, "output.vtk_interval=0"}));
   FrontRun run;
   // A dry region costs nothing: until the front comes (after 0.4 s) the fine level is not stepped.
   const double explicitBefore = sim.overlap()->fine().times().explicit_s;
@@ -209,12 +211,13 @@ TEST(Exchange, BirthsAndRemovalsBalanceTheCoarseFluxThroughEachFace) {
   EXPECT_LT(std::abs(flux.drift), 0.05);  // the rest: coarse particles in the walls (measured 0.3 %)
 
   // overlap.crossing: a coarse front comes in lattice sheets. Booked by centres, a whole sheet
-  // is owed in one coarse step and the fine level lags it by the sub-steps its own sheets take
-  // to clear the inflow cells; booked by cubes (the default) the water is owed as it crosses,
-  // and the drift stays small after every coarse step, not only at the output times
-  // (measured: largest 0.23 % by cubes, 5.0 % by centres).
+  // is owed in one coarse step and, births only at the cells' centres, the fine level lags it
+  // by the sub-steps its own sheets take to clear the inflow cells; booked by cubes (the
+  // default) the water is owed as it crosses, and the drift stays small after every coarse
+  // step, not only at the output times (measured: largest 0.23 % by cubes, 6.7 % by centres
+  // with births at the centres; with birth_placement clear, the default, 0.23 and 0.00 %).
   EXPECT_LT(flux.worst, 0.02) << "measured " << flux.worst;
-  const auto centre = runThroughFront("flux", "centre");
+  const auto centre = runThroughFront("flux", "centre", "centre");
   EXPECT_GT(centre.worst, 2 * flux.worst) << "measured " << centre.worst;
 
   const auto before = runThroughFront("cells");
@@ -281,6 +284,68 @@ TEST(FineRemoval, KeepsTheListsAFreshBuildFromTheSamePositionsWouldHave) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     ASSERT_EQ(p.vel[i], q.vel[i]) << i;
     ASSERT_EQ(p.pos[i], q.pos[i]) << i;
+  }
+}
+
+// overlap.birth_placement: an empty inflow cell whose centre has a fine particle within the
+// clearance (here one of the next cell's, moved 0.4 l_f toward it) takes no birth at its
+// centre; placed "clear", it takes one at the nearest point of the cell's grid (l_f / 4 apart)
+// that is clearance away from every fine particle. Still water, overlap.exchange: cells (a birth
+// in every eligible covered inflow cell, so that no books are needed).
+TEST(Exchange, ClearPlacementFindsRoomInACellWhoseCentreIsTaken) {
+  for (const char* placement : {"centre", "clear"}) {
+    SCOPED_TRACE(placement);
+    const Scene scene = loadScene(std::string(OVERMPS_CASES) + "/hydrostatic-overlap.yaml",
+                                  {"overlap.exchange=cells", std::string("overlap.birth_placement=") + placement});
+    auto coarse = makeLevel(scene, scene.spacing, std::nullopt);
+    coarse->prepare();
+    Box clip = scene.overlap->region;
+    clip.min.array() -= 3 * scene.overlap->spacing;
+    clip.max.array() += 3 * scene.overlap->spacing;
+    auto fine = makeLevel(scene, scene.overlap->spacing, clip);
+    auto& f = fine->particles();
+    ImaginaryCells cells(scene, *coarse);
+    cells.sampleCoarse(1);
+    const double lf = cells.spacing(), clear = scene.overlap->birth_clearance * lf;
+    // A covered inflow cell away from the region's edges, and the fine particles in it.
+    std::size_t k = cells.size();
+    for (std::size_t c = 0; c < cells.size() && k == cells.size(); ++c)
+      if (cells.outer(c) && cells.covered(c) && cells.faces()[std::size_t(cells.face(c))].axis == 0 &&
+          std::abs(cells.centre(c).y() - 0.5 * (scene.overlap->region.min.y() + scene.overlap->region.max.y())) < lf)
+        k = c;
+    ASSERT_LT(k, cells.size());
+    const Vec3 centre = cells.centre(k);
+    std::vector<std::uint8_t> out(f.size(), 0);
+    for (std::size_t i = 0; i < f.size(); ++i)
+      out[i] = f.kind[i] == Kind::Fluid && cells.cellOf(f.pos[i]) == std::int64_t(k);
+    ASSERT_EQ(std::count(out.begin(), out.end(), 1), 1);
+    f.erase(out);
+    // The next cell's particle in +y comes 0.4 l_f nearer (0.6 l_f from the centre), the one in
+    // -y goes 0.2 l_f away: room at 0.25 l_f toward -y, none at the centre.
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (f.kind[i] != Kind::Fluid) continue;
+      for (double side : {1.0, -1.0})
+        if ((f.pos[i] - (centre + Vec3(0, side * lf, 0))).norm() < 0.1 * lf)
+          f.pos[i].y() += side > 0 ? -0.4 * lf : -0.2 * lf, ++moved;
+    }
+    ASSERT_EQ(moved, 2u);
+    fine->prepare();  // the lists of these positions, as after a fine step
+    Exchange ex(scene, cells, *coarse);
+    const std::size_t before = f.size();
+    ex.birth(*fine, 1e-3);
+    std::vector<std::size_t> born;
+    for (std::size_t i = before; i < f.size(); ++i)
+      if (cells.cellOf(f.pos[i]) == std::int64_t(k)) born.push_back(i);
+    if (std::string(placement) == "centre") {
+      EXPECT_TRUE(born.empty()) << "born at a centre 0.6 l_f from a fine particle";
+      continue;
+    }
+    ASSERT_EQ(born.size(), 1u);
+    const Vec3 at = f.pos[born[0]];
+    EXPECT_NEAR((at - centre).norm(), 0.25 * lf, 1e-12);  // the nearest grid point with room
+    for (std::size_t i = 0; i < before; ++i)
+      if (f.kind[i] == Kind::Fluid) EXPECT_GE((f.pos[i] - at).norm(), clear) << i;
   }
 }
 

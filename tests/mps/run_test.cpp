@@ -296,8 +296,8 @@ TEST(Physics, OverlapDamBreakBirthsAndRemovals) {
   ASSERT_FALSE(dir.empty());
   const auto info = nlohmann::json::parse(slurp(dir / "run.json"));
   const auto& o = info["overlap"];
-  EXPECT_GT(o["births"].get<long>(), 5000);    // measured 12 120
-  EXPECT_GT(o["removals"].get<long>(), 2000);  // measured 5 487
+  EXPECT_GT(o["births"].get<long>(), 5000);    // measured 14 095
+  EXPECT_GT(o["removals"].get<long>(), 2000);  // measured 6 828
   // Bounded: never more fine water than the whole column holds at the fine spacing.
   const double column = 1.228 * 1.0 * 0.55 / std::pow(0.02, 3);
   EXPECT_LT(o["fine_particles"]["fluid_max"].get<double>(), column);
@@ -306,6 +306,6 @@ TEST(Physics, OverlapDamBreakBirthsAndRemovals) {
   const auto& behind = o["sides"].at(0);  // x = 0.58, the face the water leaves by
   ASSERT_EQ(behind["name"].get<std::string>().substr(0, 8), "x = 0.58");
   const double through = behind["coarse_in"].get<double>() + behind["coarse_out"].get<double>();
-  EXPECT_GT(behind["coarse_out"].get<double>(), 0.002);  // measured 0.0037 m3
+  EXPECT_GT(behind["coarse_out"].get<double>(), 0.002);  // measured 0.0048 m3
   EXPECT_LT(std::abs(behind["owed"].get<double>()), 0.1 * through) << "m3 owed at x = 0.58";
 }

@@ -299,8 +299,8 @@ TEST(SceneKeys, ModesAreWordsOfTheTable) {
   }
   // numerics.gradient, .source, .shifting, .wall_pressure, .obstacle_walls, .free_surface,
   // .artificial_viscosity_form, output.vtk_precision, overlap.gradient, .virtual_neighbour,
-  // .band, .exchange, .crossing, .exchange_cells, .fill
-  EXPECT_EQ(modes, 15);
+  // .band, .exchange, .crossing, .exchange_cells, .fill, .birth_placement
+  EXPECT_EQ(modes, 16);
   EXPECT_EQ(loadSceneFromString(kGood, "g.yaml", {"numerics.gradient=conservative"}).numerics.gradient,
             Gradient::Conservative);
 }

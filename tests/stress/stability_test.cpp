@@ -221,8 +221,8 @@ TEST(Impact, OverturnKeepsEveryParticleInTheTank) {
 
 namespace {
 /// The fine level's books balance (final = initial + births - removals), its fluid count stays
-/// within 10 % over a full region's lattice count (births placed 0.8 l_f apart could overfill
-/// it; measured +2.3 % in still water), and the probes in the region stay below `pressure`.
+/// within 10 % over a full region's lattice count (births placed birth_clearance l_f apart
+/// could overfill it; measured +0.0 % in still water), and its probes stay below `pressure`.
 void expectFineLevelBounded(const Run& r, double region_volume, double lf, double pressure,
                             const std::vector<std::string>& fine_probes) {
   const auto& o = r.info["overlap"];
@@ -236,13 +236,11 @@ void expectFineLevelBounded(const Run& r, double region_volume, double lf, doubl
 
 // overlap-still.yaml: hydrostatic-overlap.yaml (0.05 m, a fine region of 0.025 m under the
 // surface, step 2 ms) with probes in the imaginary cells of two truncated faces, 2 s.
-// Measured: fine fluid count 1 677-1 756 every 0.01 s (1 767 at most) against 1 728 for the
-// full region (-3.0/+2.3 %), 4 682 births and 4 684 removals, largest (fine) speed 3.09 m/s,
-// at most 4 fine particles in walls.
-// The fine pressure is noise around hydrostatic (a known fault, README "Overlapping MPS"):
-// over 0.2-2 s floor 3 101 +- 2 407 Pa (rho g h 3 430), band_side 2 565 +- 2 341 (2 940),
-// band_top 1 125 +- 1 189 (1 372); largest 8.1, 8.7 and 4.5 kPa. The 20 kPa bound does not
-// judge that noise: it catches an explosion. 32 s of CPU.
+// Measured (2026-12-25; birth_clearance 0.6 or 0.8, either placement, alike): fine fluid
+// count 1 721-1 728 every 0.01 s against 1 728 for the full region (-0.4 %), 8 births and 10
+// removals, largest speed 0.059 m/s, none in a wall; over 0.2-2 s floor 3 382 +- 1 Pa (rho g h
+// 3 430), band_side 2 930 +- 2 (2 940), band_top 1 369 +- 19 (1 372). The 20 kPa bound catches
+// an explosion, the count bounds a fine level that fills or drains. 37 s of CPU.
 TEST(Overlap, StillWaterFineLevelStaysBounded) {
   const auto r = runScene("overlap-still", kScenes + "/overlap-still.yaml", "");
   expectCleanRun(r, 2.0, kSane);

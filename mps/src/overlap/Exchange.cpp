@@ -1,6 +1,7 @@
 #include "overlap/Exchange.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -12,6 +13,7 @@ Exchange::Exchange(const Scene& scene, const ImaginaryCells& cells, const Level&
     : cells_(cells),
       coarse_(coarse),
       clearance_(scene.overlap->birth_clearance),
+      clear_placement_(scene.overlap->birth_placement == BirthPlacement::Clear),
       flux_(scene.overlap->exchange == OverlapExchange::Flux),
       band_cells_(scene.overlap->exchange_cells == ExchangeCells::Band),
       ratio_(std::pow(scene.spacing / scene.overlap->spacing, 3)),
@@ -70,6 +72,24 @@ void Exchange::countCoarse(double dt) {
   coarse_in_region_ = now;
 }
 
+namespace {
+/// The 27 points of a 3 x 3 x 3 grid over a cell, l / 4 apart, the centre first, then by their
+/// distance from it (overlap.birth_placement: clear).
+const std::array<Vec3, 27>& placementOffsets() {
+  static const auto offsets = [] {
+    std::array<Vec3, 27> o;
+    std::size_t n = 0;
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -1; b <= 1; ++b)
+        for (int c = -1; c <= 1; ++c) o[n++] = 0.25 * Vec3(a, b, c);
+    std::stable_sort(o.begin(), o.end(),
+                     [](const Vec3& x, const Vec3& y) { return x.squaredNorm() < y.squaredNorm(); });
+    return o;
+  }();
+  return offsets;
+}
+}  // namespace
+
 int Exchange::birth(Level& fine, double dt) {
   auto& p = fine.particles();
   std::vector<std::uint8_t> occupied(cells_.size(), 0);
@@ -79,22 +99,37 @@ int Exchange::birth(Level& fine, double dt) {
     if (c >= 0) occupied[std::size_t(c)] = 1;
   }
   // The clearance: a particle just across the cell's face would otherwise get a twin.
-  const double clear = clearance_ * cells_.spacing();
+  const double clear = clearance_ * cells_.spacing(), clear2 = clear * clear;
   const std::size_t before = p.size();
+  const auto& offsets = placementOffsets();
+  const std::size_t tries = clear_placement_ ? offsets.size() : 1;
+  const double reach = clear + (tries > 1 ? offsets.back().norm() * cells_.spacing() : 0.0);
+  std::vector<Vec3> near;
+  Vec3 at;
+  // Cell k can take a birth: then `at` is where (its centre, or the first clear grid point).
   auto eligible = [&](std::size_t k) {
     if (occupied[k]) return false;
     if (!flux_ && (!cells_.outer(k) || !cells_.covered(k))) return false;
-    bool near = false;
-    if (clear > 0) {
-      fine.cells().forEachWithin(p.pos, cells_.centre(k), clear, [&](std::int32_t j) {
-        near = near || (std::size_t(j) < before && p.kind[j] == Kind::Fluid);
-      });
-      for (std::size_t j = before; j < p.size() && !near; ++j) near = (p.pos[j] - cells_.centre(k)).norm() < clear;
+    const Vec3 centre = cells_.centre(k);
+    at = centre;
+    if (clear <= 0) return true;
+    near.clear();
+    fine.cells().forEachWithin(p.pos, centre, reach, [&](std::int32_t j) {
+      if (std::size_t(j) < before && p.kind[j] == Kind::Fluid) near.push_back(p.pos[j]);
+    });
+    for (std::size_t j = before; j < p.size(); ++j)
+      if ((p.pos[j] - centre).norm() < reach) near.push_back(p.pos[j]);
+    for (std::size_t t = 0; t < tries; ++t) {
+      const Vec3 x = centre + cells_.spacing() * offsets[t];
+      if (std::none_of(near.begin(), near.end(), [&](const Vec3& y) { return (y - x).squaredNorm() < clear2; })) {
+        at = x;
+        return true;
+      }
     }
-    return !near;
+    return false;
   };
   auto bear = [&](std::size_t k) {
-    p.add(cells_.centre(k), Kind::Fluid, cells_.uCell(k));
+    p.add(at, Kind::Fluid, cells_.uCell(k));
     p.p.back() = cells_.pCell(k);
     book(cells_.face(k), &FaceFlux::fine_in, -1.0);
   };

@@ -33,7 +33,9 @@ struct FaceFlux {
 /// with the most coarse inflow since its last birth first (a_k += chi_k max(0, -u_k.n_F)
 /// dt / l_f per sub-step, n_F the outward normal; 1 taken at a birth), then the holes of the
 /// band behind them with any coarse cover, nearest to F first; a cell takes one when it holds
-/// no fine fluid particle and none is within birth_clearance l_f of its centre. After the
+/// no fine fluid particle and none is within birth_clearance l_f of its centre (birth_placement:
+/// clear, of the first of 27 points l_f / 4 apart over the cell, the centre first, that has
+/// none within it; the birth goes there). After the
 /// sub-step, the fine particles beyond a truncated face or through a wall (past the fine wall
 /// layers) are removed and, while B_F <= -1/2, the fine particles in F's band nearest to F as
 /// well. (overlap.exchange_cells: inflow, the method before, bore into the holes only where
@@ -83,6 +85,7 @@ class Exchange {
   const ImaginaryCells& cells_;
   const Level& coarse_;
   double clearance_;
+  bool clear_placement_;  // overlap.birth_placement: clear
   bool flux_;
   bool band_cells_;  // overlap.exchange_cells: band
   double ratio_;     // (l_c / l_f)^3

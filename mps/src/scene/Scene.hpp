@@ -33,6 +33,7 @@ enum class OverlapExchange { Flux, Cells };                           ///< overl
 enum class OverlapCrossing { Centre, Cube };                          ///< overlap.crossing
 enum class ExchangeCells { Band, Inflow };                            ///< overlap.exchange_cells
 enum class OverlapFill { Scene, Coarse };                             ///< overlap.fill
+enum class BirthPlacement { Centre, Clear };                          ///< overlap.birth_placement
 enum class VtkPrecision { Float32, Float64 };                         ///< output.vtk_precision
 
 /// Bits of output.vtk_fields, the point arrays of a .vtu frame (bit i: the table's i-th word).
@@ -217,6 +218,12 @@ struct Overlap {
   /// same virtual neighbour).
   VirtualNeighbour virtual_neighbour = VirtualNeighbour::Cell;
   double birth_clearance = 0.8;  ///< no birth within this many fine spacings of a fine particle
+  /// Where in its cell a birth goes: "centre" (only there; refused when a fine particle is
+  /// within birth_clearance of it) or "clear" (the point of a 3 x 3 x 3 grid over the cell,
+  /// l_f / 4 apart, nearest the centre that has none within birth_clearance: the water a face
+  /// owes is placed where the centre alone has no room; overlap/Exchange.hpp; docs/validation.md,
+  /// "Room for a birth").
+  BirthPlacement birth_placement = BirthPlacement::Clear;
   /// Coarse pressures sampled at a point are moved there hydrostatically (rho g.d) first.
   bool hydrostatic_sampling = true;
   /// Buffer band: the coarse pressure handed to the fine level is raised by rho |g| times this

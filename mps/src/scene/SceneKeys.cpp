@@ -198,6 +198,9 @@ std::vector<SceneKey> makeTable() {
        "gradient in imaginary cells: p_j - p_cell, eq. (17); p_j + p_cell, eq. (18)"},
       {"overlap.birth_clearance", SCENE_FIELD(overlap->birth_clearance), nonNegative(), "fine spacings",
        "no fine particle is born this close to another"},
+      {"overlap.birth_placement", SCENE_CHOICE(overlap->birth_placement, "centre", "clear"), any(), "",
+       "a birth at its cell's centre only; at the point of a 3x3x3 grid over the cell (l_f / 4 apart) nearest "
+       "the centre with no fine particle within birth_clearance"},
       {"overlap.virtual_neighbour", SCENE_CHOICE(overlap->virtual_neighbour, "cell", "centroid"), any(), "",
        "eq. (16)'s virtual neighbour at the cell centre (the paper); at the centroid of the missing kernel"},
       {"overlap.hydrostatic_sampling", SCENE_FIELD(overlap->hydrostatic_sampling), any(), "",
