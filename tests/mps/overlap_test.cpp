@@ -112,6 +112,45 @@ struct PaperBandSetUp {
     cells->sampleCoarse(1);
   }
 };
+
+/// hydrostatic-overlap.yaml under overlap.exchange: cells (a birth in every eligible covered
+/// inflow cell, so that no books are needed) and `keys`: both levels, the coarse one sampled at
+/// the imaginary cells, and a covered inflow cell k of an x face (with `mid_y`, within l_f of
+/// the region's middle in y) emptied of its one fine particle; the fine lists are not built.
+struct EmptiedInflowCell {
+  Scene scene;
+  std::unique_ptr<Level> coarse, fine;
+  std::unique_ptr<ImaginaryCells> cells;
+  std::size_t k = 0;
+  std::ptrdiff_t emptied = 0;  // fine particles taken out of cell k (1 expected)
+  EmptiedInflowCell(const std::vector<std::string>& keys, bool mid_y) {
+    std::vector<std::string> all{"overlap.exchange=cells"};
+    all.insert(all.end(), keys.begin(), keys.end());
+    scene = loadScene(std::string(OVERMPS_CASES) + "/hydrostatic-overlap.yaml", all);
+    coarse = makeLevel(scene, scene.spacing, std::nullopt);
+    coarse->prepare();
+    Box clip = scene.overlap->region;
+    clip.min.array() -= 3 * scene.overlap->spacing;
+    clip.max.array() += 3 * scene.overlap->spacing;
+    fine = makeLevel(scene, scene.overlap->spacing, clip);
+    cells = std::make_unique<ImaginaryCells>(scene, *coarse);
+    cells->sampleCoarse(1);
+    const double lf = cells->spacing(), y_mid = 0.5 * (scene.overlap->region.min.y() + scene.overlap->region.max.y());
+    k = cells->size();
+    for (std::size_t c = 0; c < cells->size() && k == cells->size(); ++c)
+      if (cells->outer(c) && cells->covered(c) && cells->faces()[std::size_t(cells->face(c))].axis == 0 &&
+          (!mid_y || std::abs(cells->centre(c).y() - y_mid) < lf))
+        k = c;
+    auto& f = fine->particles();
+    std::vector<std::uint8_t> out(f.size(), 0);
+    for (std::size_t i = 0; i < f.size() && k < cells->size(); ++i)
+      out[i] = f.kind[i] == Kind::Fluid && cells->cellOf(f.pos[i]) == std::int64_t(k);
+    emptied = std::count(out.begin(), out.end(), 1);
+    f.erase(out);
+  }
+  /// A cell was found and held one fine particle.
+  bool found() const { return k < cells->size() && emptied == 1; }
+};
 }  // namespace
 
 // Eq. (16) with the virtual neighbour at the centroid of the missing part of the kernel: the
@@ -290,36 +329,20 @@ TEST(FineRemoval, KeepsTheListsAFreshBuildFromTheSamePositionsWouldHave) {
 // overlap.birth_placement: an empty inflow cell whose centre has a fine particle within the
 // clearance (here one of the next cell's, moved 0.4 l_f toward it) takes no birth at its
 // centre; placed "clear", it takes one at the nearest point of the cell's grid (l_f / 4 apart)
-// that is clearance away from every fine particle. Still water, overlap.exchange: cells (a birth
-// in every eligible covered inflow cell, so that no books are needed).
+// that is clearance away from every fine particle.
 TEST(Exchange, ClearPlacementFindsRoomInACellWhoseCentreIsTaken) {
   for (const char* placement : {"centre", "clear"}) {
     SCOPED_TRACE(placement);
-    const Scene scene = loadScene(std::string(OVERMPS_CASES) + "/hydrostatic-overlap.yaml",
-                                  {"overlap.exchange=cells", std::string("overlap.birth_placement=") + placement});
-    auto coarse = makeLevel(scene, scene.spacing, std::nullopt);
-    coarse->prepare();
-    Box clip = scene.overlap->region;
-    clip.min.array() -= 3 * scene.overlap->spacing;
-    clip.max.array() += 3 * scene.overlap->spacing;
-    auto fine = makeLevel(scene, scene.overlap->spacing, clip);
+    // A covered inflow cell away from the region's edges, emptied.
+    EmptiedInflowCell set({std::string("overlap.birth_placement=") + placement}, true);
+    const auto& scene = set.scene;
+    auto& fine = set.fine;
     auto& f = fine->particles();
-    ImaginaryCells cells(scene, *coarse);
-    cells.sampleCoarse(1);
+    ASSERT_TRUE(set.found());
+    const auto& cells = *set.cells;
+    const std::size_t k = set.k;
     const double lf = cells.spacing(), clear = scene.overlap->birth_clearance * lf;
-    // A covered inflow cell away from the region's edges, and the fine particles in it.
-    std::size_t k = cells.size();
-    for (std::size_t c = 0; c < cells.size() && k == cells.size(); ++c)
-      if (cells.outer(c) && cells.covered(c) && cells.faces()[std::size_t(cells.face(c))].axis == 0 &&
-          std::abs(cells.centre(c).y() - 0.5 * (scene.overlap->region.min.y() + scene.overlap->region.max.y())) < lf)
-        k = c;
-    ASSERT_LT(k, cells.size());
     const Vec3 centre = cells.centre(k);
-    std::vector<std::uint8_t> out(f.size(), 0);
-    for (std::size_t i = 0; i < f.size(); ++i)
-      out[i] = f.kind[i] == Kind::Fluid && cells.cellOf(f.pos[i]) == std::int64_t(k);
-    ASSERT_EQ(std::count(out.begin(), out.end(), 1), 1);
-    f.erase(out);
     // The next cell's particle in +y comes 0.4 l_f nearer (0.6 l_f from the centre), the one in
     // -y goes 0.2 l_f away: room at 0.25 l_f toward -y, none at the centre.
     std::size_t moved = 0;
@@ -331,7 +354,7 @@ TEST(Exchange, ClearPlacementFindsRoomInACellWhoseCentreIsTaken) {
     }
     ASSERT_EQ(moved, 2u);
     fine->prepare();  // the lists of these positions, as after a fine step
-    Exchange ex(scene, cells, *coarse);
+    Exchange ex(scene, cells, *set.coarse);
     const std::size_t before = f.size();
     ex.birth(*fine, 1e-3);
     std::vector<std::size_t> born;
@@ -345,7 +368,39 @@ TEST(Exchange, ClearPlacementFindsRoomInACellWhoseCentreIsTaken) {
     const Vec3 at = f.pos[born[0]];
     EXPECT_NEAR((at - centre).norm(), 0.25 * lf, 1e-12);  // the nearest grid point with room
     for (std::size_t i = 0; i < before; ++i)
-      if (f.kind[i] == Kind::Fluid) EXPECT_GE((f.pos[i] - at).norm(), clear) << i;
+      if (f.kind[i] == Kind::Fluid) {
+        EXPECT_GE((f.pos[i] - at).norm(), clear) << i;
+      }
+  }
+}
+
+// The birth search reads the fine level's bins, which are those of its last neighbour build: a
+// fine particle that moved since (the pressure step's correction comes after the build) into
+// an empty cell's clearance from a bin the search would not visit must still keep the birth
+// away. Here one is carried from the far end of the fine water to 0.6 l_f from the centre of
+// an empty inflow cell after the lists were built.
+TEST(Exchange, BirthSearchSeesAParticleThatMovedSinceTheListsWereBuilt) {
+  EmptiedInflowCell set({"overlap.birth_placement=centre"}, false);
+  auto& fine = set.fine;
+  auto& f = fine->particles();
+  ASSERT_TRUE(set.found());
+  const auto& cells = *set.cells;
+  const std::size_t k = set.k;
+  const double lf = cells.spacing();
+  const Vec3 centre = cells.centre(k);
+  fine->prepare();  // the lists, before the move
+  std::size_t far = f.size();
+  double farthest = 0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.kind[i] == Kind::Fluid && (f.pos[i] - centre).norm() > farthest)
+      far = i, farthest = (f.pos[i] - centre).norm();
+  ASSERT_GT(farthest, 3 * fine->cells().cutoff());  // binned well outside the search's cells
+  f.pos[far] = centre + Vec3(0, 0.6 * lf, 0);
+  Exchange ex(set.scene, cells, *set.coarse);
+  const std::size_t before = f.size();
+  ex.birth(*fine, 1e-3);
+  for (std::size_t i = before; i < f.size(); ++i) {
+    EXPECT_NE(cells.cellOf(f.pos[i]), std::int64_t(k)) << "born 0.6 l_f from a particle the bins hold elsewhere";
   }
 }
 

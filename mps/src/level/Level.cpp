@@ -69,6 +69,13 @@ void Level::removeParticles(const std::vector<std::uint8_t>& remove) {
   cells_.bin(list_pos_);
 }
 
+double Level::listDisplacement() const {
+  double d2 = 0;
+  const std::size_t n = std::min(list_pos_.size(), parts_.size());
+  for (std::size_t i = 0; i < n; ++i) d2 = std::max(d2, (parts_.pos[i] - list_pos_[i]).squaredNorm());
+  return std::sqrt(d2);
+}
+
 void Level::indexNeighbors() {
   const std::size_t n = list_pos_.size();
   cells_.bin(list_pos_);

@@ -86,7 +86,14 @@ class Level {
   Particles& particles() { return parts_; }
   const Particles& particles() const { return parts_; }
   const NeighborList& neighbors() const { return nl_; }
+  /// The bins of the last neighbour build: they hold the particles listedParticles() counts, at
+  /// the positions they had then (listDisplacement() since).
   const CellList& cells() const { return cells_; }
+  /// Particles the last neighbour build binned (those after them were added since).
+  std::size_t listedParticles() const { return list_pos_.size(); }
+  /// The largest distance a binned particle moved since the last neighbour build: a search of
+  /// cells() at the current positions reaches that much further to miss none.
+  double listDisplacement() const;
   const LevelConstants& constants() const { return c_; }
   const PhaseTimes& times() const { return times_; }
   double spacing() const { return c_.l0; }

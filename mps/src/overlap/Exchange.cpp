@@ -104,6 +104,10 @@ int Exchange::birth(Level& fine, double dt) {
   const auto& offsets = placementOffsets();
   const std::size_t tries = clear_placement_ ? offsets.size() : 1;
   const double reach = clear + (tries > 1 ? offsets.back().norm() * cells_.spacing() : 0.0);
+  // The fine bins are the last neighbour build's: particles moved since (the pressure step's
+  // correction) and those added since are searched for beyond them.
+  const std::size_t listed = std::min(fine.listedParticles(), before);
+  const double moved = fine.listDisplacement();
   std::vector<Vec3> near;
   Vec3 at;
   // Cell k can take a birth: then `at` is where (its centre, or the first clear grid point).
@@ -114,11 +118,11 @@ int Exchange::birth(Level& fine, double dt) {
     at = centre;
     if (clear <= 0) return true;
     near.clear();
-    fine.cells().forEachWithin(p.pos, centre, reach, [&](std::int32_t j) {
-      if (std::size_t(j) < before && p.kind[j] == Kind::Fluid) near.push_back(p.pos[j]);
+    fine.cells().forEachWithin(p.pos, centre, reach + moved, [&](std::int32_t j) {
+      if (std::size_t(j) < listed && p.kind[j] == Kind::Fluid) near.push_back(p.pos[j]);
     });
-    for (std::size_t j = before; j < p.size(); ++j)
-      if ((p.pos[j] - centre).norm() < reach) near.push_back(p.pos[j]);
+    for (std::size_t j = listed; j < p.size(); ++j)
+      if (p.kind[j] == Kind::Fluid && (p.pos[j] - centre).norm() < reach) near.push_back(p.pos[j]);
     for (std::size_t t = 0; t < tries; ++t) {
       const Vec3 x = centre + cells_.spacing() * offsets[t];
       if (std::none_of(near.begin(), near.end(), [&](const Vec3& y) { return (y - x).squaredNorm() < clear2; })) {
