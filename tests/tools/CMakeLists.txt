@@ -24,3 +24,7 @@ set_tests_properties(tools.run_figures_history PROPERTIES LABELS tools TIMEOUT 6
 add_test(NAME tools.run_figures_ripple
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_figures_ripple_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(tools.run_figures_ripple PROPERTIES LABELS tools TIMEOUT 60)
+# tools/fine-water on a made-up overlapping run and uniform reference with known water (a second).
+add_test(NAME tools.fine_water
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fine_water_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(tools.fine_water PROPERTIES LABELS tools TIMEOUT 60)
